@@ -1,5 +1,7 @@
 # A generic pure car and truck carrier (all particulars ASSUMED, see pcc_particulars.yaml): the
-# output of `mmgkit estimate pcc_particulars.yaml` with two changes made by hand:
+# output of `mmgkit estimate pcc_particulars.yaml` with two changes made by hand (written when
+# `--hull auto` took Yoshimura & Masumoto (2012) below C_B 0.70, so its hull derivatives are
+# those of `--hull yoshimura2012`; auto now takes Kijima's, docs/estimators_across_ships.md):
 # - wind method blendermann:car_carrier instead of Isherwood (1972): the box-shaped car decks
 #   (A_SS/A_L = 0.84) lie outside the merchant ships of Isherwood's regression, while Blendermann
 #   (1994) gives parameters measured on car carriers;

@@ -251,25 +251,30 @@ Estimate EstimateShip(const ParticularsFile& file, const EstimateOptions& option
   rec.Set("inertia.J_z", s.inertia.J_z, am.J_z, am_source);
 
   const bool full = C_B >= kFullHullBlock;
-  const std::string hull =
-      options.hull == "auto" ? (full ? "kijima1990" : "yoshimura2012") : options.hull;
+  // "auto": Kijima et al. (1990) for every hull. Across the bundled ships with published sets
+  // (docs/estimators_across_ships.md, tests/estimators/across_ships_test.cc) Kijima's set gives
+  // the turning and zig-zag indices nearer the published sets' on the fine hulls (KCS, S-175:
+  // tactical diameter 16 % and 13 % off, against 41 % and 50 % with Yoshimura & Masumoto's)
+  // and on the full hulls the two split (KVLCC2 better with Y&M, Esso Osaka with Kijima), so
+  // the line at C_B 0.70 between them, drawn by the regressions' ship types, is not kept.
+  const std::string hull = options.hull == "auto" ? "kijima1990" : options.hull;
   const bool kijima = hull == "kijima1990";
-  if (kijima != full && any_estimated({"hull.Y_v", "hull.Y_r", "hull.N_v", "hull.N_r", "hull.Y_vvv",
-                                       "hull.Y_vvr", "hull.Y_vrr", "hull.Y_rrr", "hull.N_vvv",
-                                       "hull.N_vvr", "hull.N_vrr", "hull.N_rrr"}))
-    check.Warn(std::string(kijima ? "Kijima et al. (1990) hull derivatives, regressed on full hull "
-                                    "forms (tankers, bulk carriers),"
-                                  : "Yoshimura & Masumoto (2012) hull derivatives, regressed on "
-                                    "medium high-speed merchant ships and fishing vessels,") +
-               " applied to C_B = " + Fixed(C_B, 3) + (kijima ? " below " : " at or above ") +
-               Fixed(kFullHullBlock, 2) + ", where the other set is used by default (hull: auto)");
+  if (!kijima && full &&
+      any_estimated({"hull.Y_v", "hull.Y_r", "hull.N_v", "hull.N_r", "hull.Y_vvv", "hull.Y_vvr",
+                     "hull.Y_vrr", "hull.Y_rrr", "hull.N_vvv", "hull.N_vvr", "hull.N_vrr",
+                     "hull.N_rrr"}))
+    check.Warn(
+        "Yoshimura & Masumoto (2012) hull derivatives, regressed on medium high-speed "
+        "merchant ships and fishing vessels, applied to C_B = " +
+        Fixed(C_B, 3) + " at or above " + Fixed(kFullHullBlock, 2) +
+        ", a full hull outside that sample");
   const LinearDerivatives lin =
       kijima ? KijimaLinear(shape, am.m_x) : YoshimuraMasumotoLinear(shape, am.m_x);
   const NonlinearDerivatives nl =
       kijima ? KijimaNonlinear(shape, am.m_y) : YoshimuraMasumotoNonlinear(shape, am.m_y);
   const std::string why = options.hull == "auto"
-                              ? (kijima ? " (chosen for C_B >= 0.7: regressed on full hulls)"
-                                        : " (chosen for C_B < 0.7: medium/high-speed hulls)")
+                              ? " (automatic choice: nearer the published sets across ships, "
+                                "docs/estimators_across_ships.md)"
                               : "";
   const std::string lin_src =
       kijima

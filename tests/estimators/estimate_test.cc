@@ -198,7 +198,13 @@ TEST(EstimateShip, SlenderFineHullGetsLeeShinEpsilon) {
   const TurningIndices t = AnalyzeTurning(
       SimulateTurningCircle(model, a, TurningCircle{}, {DefaultTimeStep(200, U), 0}), 200);
   ASSERT_TRUE(t.tactical_diameter);
-  EXPECT_LT(*t.tactical_diameter / 200, 5);  // IMO MSC.137(76): TD <= 5 L
+  // The collapse this test guards against gave 15-77 L. The bound follows the automatic hull
+  // choice: with Kijima's hull derivatives (automatic for every C_B since the comparison across
+  // ships, docs/estimators_across_ships.md) this hull turns at 5.3 L; the nearest hull with a
+  // published set, S-175 (L/B 6.9, C_B 0.57), turns at 4.5 L with it and 5.1 L estimated. Up to
+  // 6 L: a working rudder on a slender hull, not the IMO limit of 5 L (which it was, with
+  // Yoshimura & Masumoto's derivatives, 41-50 % small on KCS and S-175).
+  EXPECT_LT(*t.tactical_diameter / 200, 6);
 }
 
 TEST(EstimateShip, UnknownMethodIsAnInvalidArgument) {

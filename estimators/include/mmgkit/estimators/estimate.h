@@ -14,8 +14,10 @@
 namespace mmgkit {
 
 struct EstimateOptions {
-  // Hull derivatives: "kijima1990" (full hulls), "yoshimura2012" (medium/high-speed merchant
-  // ships and fishing vessels), or "auto": Kijima for C_B >= 0.7, else Yoshimura & Masumoto.
+  // Hull derivatives: "kijima1990" (regressed on full hulls), "yoshimura2012" (medium/high-speed
+  // merchant ships and fishing vessels), or "auto": Kijima for every hull, the choice nearer the
+  // published sets across ships (docs/estimators_across_ships.md; Y&M's set gave tactical
+  // diameters 41-50 % small on the fine hulls KCS and S-175).
   std::string hull = "auto";
   std::string added_mass = "zhou1983";  // or "clarke1983"
   FrictionLine friction = FrictionLine::kSchoenherr;

@@ -16,9 +16,10 @@ struct HullShape {
 // The hull forms each set was regressed on, as its authors state them: Kijima et al. (1990)
 // full hull forms (tankers and bulk carriers, with the loading condition as parameter), Yoshimura
 // & Masumoto (2012) medium high-speed merchant ships and fishing vessels. mmgkit's "auto" choice
-// draws the line at C_B = 0.70; a set forced onto the other side of it is warned of. The papers'
-// tables of their samples (L/B, B/d limits) were not available to this project: no such limits
-// are checked (docs/estimator_validity.md).
+// takes Kijima's for every hull, the nearer to the published sets on fine hulls too
+// (docs/estimators_across_ships.md); Yoshimura & Masumoto's forced onto C_B >= 0.70 is warned
+// of. The papers' tables of their samples (L/B, B/d limits) were not available to this project:
+// no such limits are checked (docs/estimator_validity.md).
 inline constexpr double kFullHullBlock = 0.70;
 
 // Linear derivatives Y'_v, Y'_r, N'_v, N'_r.
