@@ -7,5 +7,6 @@ mmgkit_add_library(database
   src/ship_file_writer.cc
   src/captive_data.cc
   src/nmea_log.cc
+  src/frt_log.cc
   src/scenario_file.cc)
 target_link_libraries(mmgkit_database PUBLIC mmgkit::simulate PRIVATE yaml-cpp)

@@ -65,8 +65,22 @@
 #   A_6..A_8/B_6..B_8 (n > 0, u < 0), source A = B "EDF original" (as EssoOsaka3mLateral in
 #   propeller_force.h). Y_T = N_T = 0: no ahead walk in MMP2022 (Y_P = N_P = 0 in the 1st quadrant).
 #   No K_Q is published for this propeller: no propeller_torque, no engine (revolutions fixed).
-# - Not mapped at all: wind forces (Fujiwara coefficients and windage areas; mmgkit ship files have
-#   no wind section), the bow and stern thrusters (D 0.050 m, coefficients not published), the
+# - Wind: MMP2022 compute the wind loads with Fujiwara's (1998) regression (NAOEsim wind.py; notes
+#   06_fujiwara_wind_regression_coeffs.csv), so method fujiwara with their above-water particulars
+#   (notes 01_esso_osaka_3m_model_particulars.csv, from principal_particulars.csv; the FRT-DS-ESSO
+#   README's A_T 0.135 / A_L 0.520 m2 are the same values rounded). L_oa: none is published for the
+#   model; wind.py puts L_pp (3.0 m) where the regression wants the length, for its ratios and for
+#   N = C_N q A_L L, so L_oa = 3.0 m here reproduces the published model's loads (docs/wind.md's
+#   comparison takes 3.166 m = 3.0 x 343/325 from the full-scale ratio instead: C_X, C_Y change by
+#   at most 0.01, C_N by 0.008, C_K by up to 0.11). The middle of that length is midship (x_mid 0),
+#   so C (from the bow) = 1.5 m - LCW and C_BR = LCBR. Not used: the Fujiwara amplitudes XX0..NN3
+#   of source B (notes 07): its "EDF original" column repeats gamma_R (0.4406, 0.3506) as XX0, XX1
+#   (a column shift), and its CMA-ES set (head-wind C_X -1.46, twice the regression's) is rejected
+#   with the rest of B. The air density is mmgkit's fixed 1.225 kg/m3 (WindLoad::rho_air, ISO
+#   standard atmosphere at 15 deg C; no ship-file key): the outdoor pond runs (July to November)
+#   had about 1.16 (30 deg C) to 1.22 kg/m3 (15 deg C), so up to 5 % less wind load. The pond logs'
+#   true wind (wind_velo_true, read by ReadFrtLog) is measured on board, not at 10 m.
+# - Not mapped at all: the bow and stern thrusters (D 0.050 m, coefficients not published), the
 #   Yasukawa 2nd-quadrant u_R option (switch_ur 2, not the published default).
 # - Service: 10 rps, the pond turning runs' revolutions; approach 0.38 m/s, the mean speed at the
 #   rudder execute of the seven 10 rps turning runs (0.345-0.422 m/s; the model was still
@@ -199,3 +213,15 @@ service:
   approach_speed: {value: 0.38, unit: m/s, source: "WMU2022 pond turning runs at 10 rps: mean speed at rudder execute (0.345-0.422 m/s), computed from the data"}
   propeller_revolutions: {value: 10, unit: rps, source: "WMU2022 pond turning runs (FRT-DS-ESSO README)"}
   loading_condition: {value: "3 m model at its test draught 0.20114 m, even keel, fresh water", source: "MMP2022 principal_particulars.csv; WMU2022"}
+
+wind:
+  L_oa: {value: 3.0, unit: m, source: "MMP2022 (NAOEsim wind.py takes L_pp 3.0 m as the regression's length; no L_oa published, see the header)"}
+  A_F: {value: 0.13544, unit: m2, source: "MMP2022 principal_particulars.csv A_T (WMU2022 README 0.135)"}
+  A_L: {value: 0.52038, unit: m2, source: "MMP2022 principal_particulars.csv A_L (WMU2022 README 0.520)"}
+  x_mid: {value: 0, unit: m, source: "middle of L_oa = midship, as L_oa = L_pp (header)"}
+  A_OD: {value: 0.1423, unit: m2, source: "MMP2022 principal_particulars.csv A_OD"}
+  H_BR: {value: 0.294, unit: m, source: "MMP2022 principal_particulars.csv H_BR"}
+  H_C: {value: 0.10359, unit: m, source: "MMP2022 principal_particulars.csv H_C"}
+  C: {value: 1.51299, unit: m, source: "L_oa / 2 - LCW, LCW -0.01299 m (MMP2022 principal_particulars.csv, + forward)"}
+  C_BR: {value: -0.06209, unit: m, source: "MMP2022 principal_particulars.csv LCBR (+ forward of midship)"}
+  method: fujiwara

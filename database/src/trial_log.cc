@@ -218,6 +218,7 @@ TimeHistory ReadTrialLog(const std::string& path) {
   if (first == kTimeHistoryCsvHeader || first == kTimeHistoryCsvHeader3Dof)
     return ReadTimeHistoryCsv(path);
   if (!first.empty() && (first[0] == '$' || first[0] == '!')) return ReadNmeaLog(path);
+  if (first.rfind("t [s],x_position_mid", 0) == 0) return ReadFrtLog(path);
   return ReadMarinFreeRunning(path);
 }
 

@@ -17,6 +17,7 @@ mmgkit_add_fuzzer(fuzz_particulars_file mmgkit_app mmgkit::estimators mmgkit::da
 mmgkit_add_fuzzer(fuzz_marin_log mmgkit_app mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_csv_log mmgkit_app mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_nmea_log mmgkit_app mmgkit::database mmgkit::simulate)
+mmgkit_add_fuzzer(fuzz_frt_log mmgkit_app mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_scenario_file mmgkit::estimators mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_captive_csv mmgkit::identify mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_simman_captive mmgkit::identify mmgkit::database mmgkit::simulate)

@@ -45,6 +45,10 @@ struct TimeHistory {
   std::string name;
   std::vector<Sample> samples;
   std::vector<std::string> warnings;  // what a reader changed or doubts (with a count of rows)
+  // The true wind measured with a log, in the log's earth frame (time [s], speed [m/s], the
+  // direction it comes from [rad from the x axis, clockwise]); empty where none was measured.
+  // Replays feed it to the model as Wind::history_*.
+  std::vector<double> wind_time, wind_speed, wind_from;
 };
 
 }  // namespace mmgkit
