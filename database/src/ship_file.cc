@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 
 #include "mmgkit/database/input_error.h"
 #include "mmgkit/database/units.h"
+#include "mmgkit/simulate/coefficients.h"
 #include "mmgkit/simulate/environment.h"
 #include "mmgkit/simulate/thruster_force.h"
 #include "yaml_reader.h"
@@ -339,6 +341,99 @@ void ReadWaveDrift(const detail::YamlReader& rd, const YAML::Node& w, ShipFile& 
   t.C_N = ReadDriftMatrix(rd, rd.Require(w, f, "C_N"), f + ".C_N", rows, columns);
 }
 
+// uncertainty: the standard errors of some of this ship's coefficients and their correlation,
+// with a source (docs/ship_file.md).
+CoefficientUncertainty ReadUncertainty(const detail::YamlReader& rd, const YAML::Node& u,
+                                       const Ship<double>& ship) {
+  const std::string f = "uncertainty";
+  rd.CheckKeys(u, f, {"source", "names", "std_errors", "correlation"});
+  CoefficientUncertainty out;
+  out.source = rd.String(rd.Require(u, f, "source"), f + ".source");
+  const std::vector<std::string> known = CoefficientKeys(ship);
+  const std::string nf = f + ".names";
+  const YAML::Node names = rd.NonEmptyList(rd.Require(u, f, "names"), nf, "coefficient names");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string field = rd.Item(nf, i);
+    const std::string name = rd.String(names[i], field);
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string hint;
+      std::size_t best = 3;
+      for (const std::string& k : known) {
+        const std::size_t d = detail::EditDistance(name, k);
+        if (d < best) {
+          best = d;
+          hint = k;
+        }
+      }
+      rd.Fail(names[i], field,
+              "unknown coefficient '" + name + "'" +
+                  (!hint.empty() ? "; did you mean '" + hint + "'?"
+                                 : "; expected a non-dimensional coefficient of this ship as "
+                                   "group.name (hull.Y_v, interaction.gamma_R_pos, ...)"));
+    }
+    if (std::find(out.names.begin(), out.names.end(), name) != out.names.end())
+      rd.Fail(names[i], field, "coefficient '" + name + "' named twice");
+    out.names.push_back(name);
+  }
+  const std::size_t n = out.names.size();
+  const std::string count = std::to_string(n);
+  const std::string sf = f + ".std_errors";
+  const YAML::Node std_errors =
+      rd.NonEmptyList(rd.Require(u, f, "std_errors"), sf, "standard errors");
+  if (std_errors.size() != n)
+    rd.Fail(std_errors, sf,
+            "expected " + count + " standard errors (one per name), got " +
+                std::to_string(std_errors.size()));
+  for (std::size_t i = 0; i < n; ++i)
+    out.std_errors.push_back(rd.Number(std_errors[i], rd.Item(sf, i), Constraint::kNonNegative));
+  const std::string cf = f + ".correlation";
+  const YAML::Node rows =
+      rd.NonEmptyList(rd.Require(u, f, "correlation"), cf, "rows (one per name)");
+  if (rows.size() != n)
+    rd.Fail(rows, cf,
+            "expected " + count + " rows (one per name), got " + std::to_string(rows.size()) +
+                ": the matrix must be square, " + count + " x " + count);
+  out.correlation.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string rf = rd.Item(cf, i);
+    const YAML::Node row = rd.NonEmptyList(rows[i], rf, "correlations (one per name)");
+    if (row.size() != n)
+      rd.Fail(row, rf,
+              "expected " + count + " values (one per name), got " + std::to_string(row.size()) +
+                  ": the matrix must be square, " + count + " x " + count);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::string item = rd.Item(rf, j);
+      const double c = rd.Number(row[j], item);
+      std::ostringstream got;
+      got << c;
+      if (i == j && c != 1) rd.Fail(row[j], item, "the diagonal must be 1, got " + got.str());
+      if (!(std::abs(c) <= 1))
+        rd.Fail(row[j], item, "expected a correlation in [-1, 1], got " + got.str());
+      if (j < i &&
+          c != out.correlation(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i))) {
+        std::ostringstream other;
+        other << out.correlation(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i));
+        rd.Fail(row[j], item,
+                "the matrix is not symmetric: " + got.str() + " here but " + other.str() + " at " +
+                    rd.Item(rd.Item(cf, j), i));
+      }
+      out.correlation(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = c;
+    }
+  }
+  const double smallest =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(out.correlation, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .minCoeff();
+  if (smallest < -1e-9) {
+    std::ostringstream got;
+    got << smallest;
+    rd.Fail(rows, cf,
+            "the matrix is not positive semi-definite (smallest eigenvalue " + got.str() +
+                "): no set of coefficients has these correlations");
+  }
+  return out;
+}
+
 }  // namespace
 
 ShipFile ParseShipFile(const std::string& text, const std::string& path) {
@@ -368,7 +463,8 @@ ShipFile ParseShipFile(const std::string& text, const std::string& path) {
                 "telegraph",
                 "lateral_thrusters",
                 "wind",
-                "wave_drift"});
+                "wave_drift",
+                "uncertainty"});
   ShipFile out;
   out.path = path;
   rd.CheckFormat(root, kFormat);
@@ -396,10 +492,15 @@ ShipFile ParseShipFile(const std::string& text, const std::string& path) {
   }
   s.torque_given = ReadOptionalGroup(rd, root, "propeller_torque", s.propeller_torque, out);
   s.lateral_given = ReadOptionalGroup(rd, root, "propeller_lateral", s.propeller_lateral, out);
-  if (s.lateral_given && !root["propeller_pitch"])
+  // Only Ueno's terms (n > 0 going astern, A_6..A_8, B_6..B_8) scale with the pitch; a section
+  // holding the ahead walk alone (Y_T, N_T, e.g. fitted to trials) needs none.
+  const PropellerLateralCoefficients<double>& lat = s.propeller_lateral;
+  const bool pitch_terms =
+      lat.A_6 != 0 || lat.A_7 != 0 || lat.A_8 != 0 || lat.B_6 != 0 || lat.B_7 != 0 || lat.B_8 != 0;
+  if (s.lateral_given && pitch_terms && !root["propeller_pitch"])
     rd.Fail(root["propeller_lateral"], "propeller_lateral",
-            "the lateral force going astern scales with the pitch: add a propeller_pitch section "
-            "(P_D)");
+            "the lateral force going astern (A_6..A_8, B_6..B_8) scales with the pitch: add a "
+            "propeller_pitch section (P_D)");
   if (const YAML::Node pitch = root["propeller_pitch"]) {
     rd.CheckKeys(pitch, "propeller_pitch", {"P_D"});
     s.P_D = rd.Entry(pitch, "propeller_pitch", "P_D", Dimension::kRatio, Constraint::kPositive,
@@ -460,6 +561,8 @@ ShipFile ParseShipFile(const std::string& text, const std::string& path) {
               "q_2 of K_Q)");
     s.engine = ReadEngine(rd, root, out);
   }
+  // After every coefficient group: the names are those of this ship.
+  if (const YAML::Node u = root["uncertainty"]) out.uncertainty = ReadUncertainty(rd, u, s);
 
   const YAML::Node service = rd.Require(root, "", "service");
   rd.CheckKeys(service, "service",
@@ -490,6 +593,46 @@ ShipFile ParseShipFile(const std::string& text, const std::string& path) {
 
 ShipFile LoadShipFile(const std::string& path) {
   return ParseShipFile(detail::ReadWholeFile(path, "ship file"), path);
+}
+
+CoefficientCovariance UncertaintyCovariance(const ShipFile& file,
+                                            const std::vector<std::string>& names,
+                                            double relative_std) {
+  if (!(relative_std >= 0) || !std::isfinite(relative_std))
+    throw std::invalid_argument("the relative standard deviation must be finite and >= 0");
+  const CoefficientUncertainty none;
+  const CoefficientUncertainty& section = file.uncertainty ? *file.uncertainty : none;
+  const std::vector<std::string>& wanted = names.empty() ? section.names : names;
+  const std::size_t n = wanted.size();
+  // Position of each wanted name in the section (-1: not there, the value's fraction).
+  std::vector<int> at(n, -1);
+  std::vector<double> s(n, 0);
+  CoefficientCovariance out;
+  out.names = wanted;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < i; ++k)
+      if (wanted[k] == wanted[i])
+        throw std::invalid_argument("coefficient '" + wanted[i] + "' given twice");
+    const double value = CoefficientValue(file.ship, wanted[i]);  // throws for an unknown name
+    for (std::size_t k = 0; k < section.names.size(); ++k)
+      if (section.names[k] == wanted[i]) at[i] = static_cast<int>(k);
+    if (at[i] >= 0) {
+      s[i] = section.std_errors[static_cast<std::size_t>(at[i])];
+    } else {
+      s[i] = relative_std * std::abs(value);
+      out.assumed.push_back(wanted[i]);
+    }
+  }
+  const Eigen::Index N = static_cast<Eigen::Index>(n);
+  out.covariance = Eigen::MatrixXd::Zero(N, N);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      double rho = i == j ? 1 : 0;
+      if (i != j && at[i] >= 0 && at[j] >= 0) rho = section.correlation(at[i], at[j]);
+      out.covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          s[i] * s[j] * rho;
+    }
+  return out;
 }
 
 void FroudeScale(ShipFile& file, double lambda) {
@@ -543,6 +686,7 @@ void FroudeScale(ShipFile& file, double lambda) {
   s.wind.x_mid /= lambda;
   // Wave drift: the coefficients and lambda / L_pp are non-dimensional; the speed is Froude's.
   s.wave_drift.speed /= root;
+  // The uncertainty section names only non-dimensional coefficients: kept, as they are.
   file.scale *= lambda;
 }
 

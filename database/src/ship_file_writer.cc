@@ -239,6 +239,24 @@ void WriteWaveDrift(std::ostream& out, const ShipFile& f) {
   WriteDriftMatrix(out, "C_N", t.C_N, t.wavelength_ratio.size(), n);
 }
 
+// uncertainty: names, standard errors and the correlation, each number exact.
+void WriteUncertainty(std::ostream& out, const ShipFile& f) {
+  if (!f.uncertainty) return;
+  const CoefficientUncertainty& u = *f.uncertainty;
+  out << "\nuncertainty:\n  source: " << Quote(TextOr(u.source, "unknown")) << "\n  names: [";
+  for (std::size_t i = 0; i < u.names.size(); ++i) out << (i ? ", " : "") << Quote(u.names[i]);
+  out << "]\n  std_errors: [";
+  for (std::size_t i = 0; i < u.std_errors.size(); ++i)
+    out << (i ? ", " : "") << Number(u.std_errors[i]);
+  out << "]\n  correlation:\n";
+  for (Eigen::Index i = 0; i < u.correlation.rows(); ++i) {
+    out << "    - [";
+    for (Eigen::Index j = 0; j < u.correlation.cols(); ++j)
+      out << (j ? ", " : "") << Number(u.correlation(i, j));
+    out << "]\n";
+  }
+}
+
 }  // namespace
 
 void WriteShipFile(std::ostream& out, const ShipFile& f) {
@@ -310,6 +328,7 @@ void WriteShipFile(std::ostream& out, const ShipFile& f) {
     out << "  loading_condition: {value: " << Quote(f.loading_condition)
         << ", source: " << Quote(it == f.sources.end() ? "not recorded" : it->second) << "}\n";
   }
+  WriteUncertainty(out, f);
 }
 
 }  // namespace mmgkit

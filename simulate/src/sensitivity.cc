@@ -3,6 +3,7 @@
 #include <string>
 
 #include "mmgkit/simulate/analysis.h"
+#include "mmgkit/simulate/coefficients.h"
 #include "mmgkit/simulate/self_propulsion.h"
 #include "mmgkit/simulate/simulation.h"
 
@@ -49,20 +50,11 @@ SensitivityIndices Difference(const SensitivityIndices& a, const SensitivityIndi
 SensitivityResult Sensitivity(const Ship<double>& ship, double speed, double relative_step) {
   SensitivityResult out;
   out.baseline = Run(ship, speed);
-  Ship<double> names = ship;
-  std::vector<std::string> keys;
-  names.VisitCoefficients([&](const char* g, const char* n, double& v, Constraint) {
-    if (v != 0) keys.push_back(std::string(g) + "." + n);
-  });
-  for (const std::string& key : keys) {
+  for (const std::string& key : CoefficientKeys(ship)) {
+    const double value = CoefficientValue(ship, key);
+    if (value == 0) continue;
     Ship<double> changed = ship;
-    double value = 0;
-    changed.VisitCoefficients([&](const char* g, const char* n, double& v, Constraint) {
-      if (key == std::string(g) + "." + n) {
-        value = v;
-        v *= 1 + relative_step;
-      }
-    });
+    *FindCoefficient(changed, key).value *= 1 + relative_step;
     out.rows.push_back({key, value, Difference(Run(changed, speed), out.baseline)});
   }
   return out;

@@ -817,3 +817,148 @@ TEST(ShipFileWind, Errors) {
 
 }  // namespace
 }  // namespace mmgkit
+
+namespace mmgkit {
+namespace {
+
+// The optional uncertainty section: the standard errors of some coefficients and their
+// correlation, read strictly, kept, written back exactly, and unchanged by Froude scaling.
+const char* const kUncertainty =
+    "\nuncertainty:\n"
+    "  source: \"identified from the captive tests (covariance of the fit)\"\n"
+    "  names: [hull.Y_v, hull.N_r, hull.N_v]\n"
+    "  std_errors: [0.01, 0.002, 0.004]\n"
+    "  correlation:\n"
+    "    - [1, 0.9, 0.3]\n"
+    "    - [0.9, 1, 0.2]\n"
+    "    - [0.3, 0.2, 1]\n";
+
+// The Kvlcc2 text with the section, `from` (which must occur in it) replaced by `to`; the
+// position is that of the replacement plus `offset`.
+Edit WithUncertainty(const std::string& from, const std::string& to, int offset = 0) {
+  Edit e;
+  e.text = Kvlcc2Text() + kUncertainty;
+  const std::size_t at = e.text.find(from, e.text.find("\nuncertainty:"));
+  EXPECT_NE(at, std::string::npos) << from;
+  e.text.replace(at, from.size(), to);
+  const std::size_t pos = at + offset;
+  e.line = 1 + static_cast<int>(std::count(e.text.begin(), e.text.begin() + pos, '\n'));
+  e.column = static_cast<int>(pos - e.text.rfind('\n', pos - 1));
+  return e;
+}
+
+TEST(ShipFileUncertainty, ReadWrittenBackAndKeptByFroudeScaling) {
+  const ShipFile f = ParseShipFile(Kvlcc2Text() + kUncertainty, "ship.yaml");
+  ASSERT_TRUE(f.uncertainty);
+  const CoefficientUncertainty& u = *f.uncertainty;
+  EXPECT_EQ(u.source, "identified from the captive tests (covariance of the fit)");
+  EXPECT_EQ(u.names, (std::vector<std::string>{"hull.Y_v", "hull.N_r", "hull.N_v"}));
+  EXPECT_EQ(u.std_errors, (std::vector<double>{0.01, 0.002, 0.004}));
+  ASSERT_EQ(u.correlation.rows(), 3);
+  EXPECT_EQ(u.correlation(0, 1), 0.9);
+  EXPECT_EQ(u.correlation(2, 1), 0.2);
+  EXPECT_FALSE(LoadShipFile(test::DataPath("ships/kvlcc2.yaml")).uncertainty);
+
+  ShipFile odd = f;  // numbers that need all their digits
+  odd.uncertainty->std_errors[1] = 0.0021234567890123456;
+  odd.uncertainty->correlation(0, 2) = odd.uncertainty->correlation(2, 0) = 1 / 3.0;
+  std::ostringstream out;
+  WriteShipFile(out, odd);
+  const ShipFile back = ParseShipFile(out.str(), "written.yaml");
+  ASSERT_TRUE(back.uncertainty);
+  EXPECT_EQ(back.uncertainty->source, u.source);
+  EXPECT_EQ(back.uncertainty->names, u.names);
+  EXPECT_EQ(back.uncertainty->std_errors, odd.uncertainty->std_errors);
+  EXPECT_EQ(back.uncertainty->correlation, odd.uncertainty->correlation);
+
+  ShipFile model = f;
+  FroudeScale(model, 45.714);
+  EXPECT_EQ(model.uncertainty->std_errors, u.std_errors);  // non-dimensional: kept
+  EXPECT_EQ(model.uncertainty->correlation, u.correlation);
+}
+
+TEST(ShipFileUncertainty, EachBadInputHasItsExactMessage) {
+  const struct {
+    const char *from, *to;
+    int offset;
+    std::string message;
+  } cases[] = {
+      {"hull.N_r, hull.N_v]", "hull.Nr, hull.N_v]", 0,
+       "uncertainty.names[1]: unknown coefficient 'hull.Nr'; did you mean 'hull.N_r'?"},
+      {"hull.N_r, hull.N_v]", "particulars.x_G, hull.N_v]", 0,
+       "uncertainty.names[1]: unknown coefficient 'particulars.x_G'; expected a "
+       "non-dimensional coefficient of this ship as group.name (hull.Y_v, "
+       "interaction.gamma_R_pos, ...)"},
+      {"hull.N_r, hull.N_v]", "hull.N_r, hull.Y_v]", 10,
+       "uncertainty.names[2]: coefficient 'hull.Y_v' named twice"},
+      {"[0.01, 0.002, 0.004]", "[0.01, 0.002]", 0,
+       "uncertainty.std_errors: expected 3 standard errors (one per name), got 2"},
+      {"0.002, 0.004]", "-0.002, 0.004]", 0,
+       "uncertainty.std_errors[1]: expected a value >= 0, got -0.002"},
+      {"    - [1, 0.9, 0.3]\n    - [0.9, 1, 0.2]\n    - [0.3, 0.2, 1]\n",
+       "    - [1, 0.9, 0.3]\n    - [0.9, 1, 0.2]\n", 4,
+       "uncertainty.correlation: expected 3 rows (one per name), got 2: the matrix must be "
+       "square, 3 x 3"},
+      {"[0.9, 1, 0.2]", "[0.9, 1]", 0,
+       "uncertainty.correlation[1]: expected 3 values (one per name), got 2: the matrix must "
+       "be square, 3 x 3"},
+      {"[0.9, 1, 0.2]", "[0.9, 0.99, 0.2]", 6,
+       "uncertainty.correlation[1][1]: the diagonal must be 1, got 0.99"},
+      {"[1, 0.9, 0.3]", "[1, 0.9, 1.3]", 9,
+       "uncertainty.correlation[0][2]: expected a correlation in [-1, 1], got 1.3"},
+      {"[0.9, 1, 0.2]", "[0.8, 1, 0.2]", 1,
+       "uncertainty.correlation[1][0]: the matrix is not symmetric: 0.8 here but 0.9 at "
+       "uncertainty.correlation[0][1]"},
+      {"  std_errors:", "  std_error:", 2,
+       "uncertainty: unknown key 'std_error'; did you mean 'std_errors'?"},
+  };
+  for (const auto& c : cases) {
+    const Edit e = WithUncertainty(c.from, c.to, c.offset);
+    EXPECT_EQ(ErrorOf(e.text), Where(e) + c.message) << c.from << " -> " << c.to;
+  }
+  // Correlations each possible in pairs, impossible together.
+  Edit e = WithUncertainty("    - [1, 0.9, 0.3]\n    - [0.9, 1, 0.2]\n    - [0.3, 0.2, 1]\n",
+                           "    - [1, 0.9, 0.9]\n    - [0.9, 1, -0.9]\n    - [0.9, -0.9, 1]\n", 4);
+  EXPECT_EQ(ErrorOf(e.text), Where(e) +
+                                 "uncertainty.correlation: the matrix is not positive "
+                                 "semi-definite (smallest eigenvalue -0.8): no set of "
+                                 "coefficients has these correlations");
+  e = WithUncertainty("  source: \"identified from the captive tests (covariance of the fit)\"\n",
+                      "");
+  e.column = 3;  // reported at the section's first key
+  EXPECT_EQ(ErrorOf(e.text), Where(e) + "uncertainty: missing key 'source'");
+}
+
+// The covariance for a prediction: the section's values where it names a coefficient, a stated
+// fraction of the value for the others (uncorrelated, listed as assumed).
+TEST(ShipFileUncertainty, CovarianceFromTheSectionAndAStatedFraction) {
+  const ShipFile f = ParseShipFile(Kvlcc2Text() + kUncertainty, "ship.yaml");
+  const CoefficientCovariance c =
+      UncertaintyCovariance(f, {"hull.N_r", "hull.Y_r", "hull.Y_v"}, 0.1);
+  EXPECT_EQ(c.names, (std::vector<std::string>{"hull.N_r", "hull.Y_r", "hull.Y_v"}));
+  EXPECT_EQ(c.assumed, std::vector<std::string>{"hull.Y_r"});
+  ASSERT_EQ(c.covariance.rows(), 3);
+  EXPECT_EQ(c.covariance(0, 0), 0.002 * 0.002);
+  EXPECT_DOUBLE_EQ(c.covariance(1, 1), 0.0083 * 0.0083);  // 10 % of Y_r = 0.083
+  EXPECT_EQ(c.covariance(2, 2), 0.01 * 0.01);
+  EXPECT_EQ(c.covariance(0, 2), 0.002 * 0.01 * 0.9);
+  EXPECT_EQ(c.covariance(2, 0), c.covariance(0, 2));
+  EXPECT_EQ(c.covariance(0, 1), 0);
+  EXPECT_EQ(c.covariance(1, 2), 0);
+  // No names: the section's own.
+  const CoefficientCovariance all = UncertaintyCovariance(f, {}, 0.1);
+  EXPECT_EQ(all.names, f.uncertainty->names);
+  EXPECT_TRUE(all.assumed.empty());
+  EXPECT_EQ(all.covariance(1, 2), 0.002 * 0.004 * 0.2);
+  // Without a section every name is assumed.
+  const ShipFile plain = LoadShipFile(test::DataPath("ships/kvlcc2.yaml"));
+  const CoefficientCovariance est = UncertaintyCovariance(plain, {"hull.Y_v"}, 0.05);
+  EXPECT_EQ(est.assumed, std::vector<std::string>{"hull.Y_v"});
+  EXPECT_DOUBLE_EQ(est.covariance(0, 0), 0.05 * 0.315 * 0.05 * 0.315);
+  EXPECT_THROW(UncertaintyCovariance(plain, {"hull.Y_x"}, 0.05), std::invalid_argument);
+  EXPECT_THROW(UncertaintyCovariance(plain, {"hull.Y_v", "hull.Y_v"}, 0.05), std::invalid_argument);
+  EXPECT_THROW(UncertaintyCovariance(plain, {"hull.Y_v"}, -0.05), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mmgkit

@@ -9,9 +9,20 @@
 #include <string>
 #include <vector>
 
+#include "mmgkit/simulate/coefficients.h"
 #include "mmgkit/simulate/ship.h"
 
 namespace mmgkit {
+
+// The optional `uncertainty` section: standard deviations of some coefficients and their
+// correlation (a fit's FitResult::std_errors and correlation), with where they came from. The
+// names are coefficient names (coefficients.h), all non-dimensional, so Froude scaling keeps them.
+struct CoefficientUncertainty {
+  std::string source;
+  std::vector<std::string> names;
+  std::vector<double> std_errors;
+  Eigen::MatrixXd correlation;  // symmetric, unit diagonal, positive semi-definite
+};
 
 struct ShipFile {
   std::string path;  // where it was read from (for messages)
@@ -27,6 +38,7 @@ struct ShipFile {
   // service.loading_condition, e.g. "full load, even keel" (empty: not stated); the IMO
   // criteria apply at full load and even keel.
   std::string loading_condition;
+  std::optional<CoefficientUncertainty> uncertainty;
 };
 
 ShipFile LoadShipFile(const std::string& path);
@@ -38,8 +50,18 @@ ShipFile ParseShipFile(const std::string& text, const std::string& path);
 // texts and sources.
 void WriteShipFile(std::ostream& out, const ShipFile& file);
 
+// The covariance of `names` for a prediction's uncertainty (PredictionUncertainty): the file's
+// uncertainty section where it names a coefficient (its standard errors and correlations), and
+// for every other name `relative_std` times the coefficient's magnitude, uncorrelated (listed in
+// `assumed`: the estimated ones). Empty `names`: the section's names. Throws
+// std::invalid_argument for an unknown or repeated name, or relative_std negative or not finite.
+CoefficientCovariance UncertaintyCovariance(const ShipFile& file,
+                                            const std::vector<std::string>& names,
+                                            double relative_std);
+
 // Froude scaling to a model of scale 1:lambda (lengths / lambda, speeds and times by
-// sqrt(lambda)); the non-dimensional coefficients are kept, as in model-basin practice.
+// sqrt(lambda)); the non-dimensional coefficients are kept, as in model-basin practice, and so
+// is the uncertainty section (it names only those).
 void FroudeScale(ShipFile& file, double lambda);
 
 }  // namespace mmgkit
