@@ -17,6 +17,7 @@
 
 #include "check_helm_command.h"
 #include "cli.h"
+#include "compare_command.h"
 #include "manoeuvre_commands.h"
 #include "mmgkit/app/output.h"
 #include "mmgkit/app/report.h"
@@ -29,6 +30,7 @@
 #include "mmgkit/simulate/self_propulsion.h"
 #include "mmgkit/simulate/sensitivity.h"
 #include "mmgkit/simulate/simulation.h"
+#include "mmgkit/simulate/uncertainty.h"
 #include "scenario_command.h"
 
 namespace po = boost::program_options;
@@ -56,6 +58,9 @@ const char* const kUsage =
     "  run SCENARIO    a scenario file: shallow water, channel banks, thrusters, tugs, orders\n"
     "  checkhelm SHIP  check helm, drift and speed loss in steady wind; the limit wind speed\n"
     "  analyze LOG     indices of a measured or simulated time history (MARIN, mmgkit CSV, NMEA)\n"
+    "  compare SHIP LOG...  replay measured logs through the model: indices and histories side "
+    "by side\n"
+    "  validate SHIP --log LOG... -o DIR  HTML validation report over many runs (and ships)\n"
     "  estimate FILE   a complete ship file from principal particulars, with the provenance table\n"
     "  sensitivity SHIP  change of tactical diameter and overshoot per 10 % change of each "
     "coefficient\n"
@@ -66,6 +71,86 @@ const char* const kUsage =
     "(kvlcc2, kvlcc2_particulars, s175 with roll, onrt twin screw, esso_osaka low speed, pcc\n"
     "with large windage).\n"
     "'mmgkit COMMAND --help' lists the options of a command; 'mmgkit --version' the version.\n";
+
+std::vector<std::string> SplitNames(const std::string& list);
+
+po::options_description UncertaintyOptionsDescription() {
+  po::options_description o("uncertainty of the indices (docs/uncertainty.md)");
+  auto add = o.add_options();
+  add("uncertainty",
+      "propagate the ship file's coefficient uncertainty (its uncertainty section) to the indices");
+  add("uncertain", po::value<std::string>(),
+      "comma-separated coefficients with an assumed relative standard deviation (estimated "
+      "ones), beside the file's section");
+  add("relative-std", po::value<double>()->default_value(10, "10"),
+      "the assumed relative standard deviation of --uncertain coefficients [%]");
+  add("samples", po::value<int>()->default_value(0, "0"),
+      "also sample the coefficients this many times (0: linearised only)");
+  return o;
+}
+
+// The indices' standard deviations, linearised (and sampled with --samples), as a table.
+void PrintUncertainty(const po::variables_map& vm, const Setup& s, const UncertainManoeuvre& m) {
+  if (!vm.count("uncertainty") && !vm.count("uncertain")) return;
+  if (vm.count("json") && vm["json"].as<std::string>() == "-")
+    throw UsageError("the uncertainty is printed as a table: write the JSON to a file (--json F)");
+  if (!s.environment.wind.calm() || !s.environment.waves.calm())
+    throw UsageError("--uncertainty is for calm water (no --wind or --wave-height)");
+  std::vector<std::string> names;
+  if (vm.count("uncertainty")) {
+    if (!s.file.uncertainty)
+      throw UsageError(
+          "--uncertainty: the ship file has no uncertainty section (an identified "
+          "ship file has one; or name estimated coefficients with --uncertain)");
+    names = s.file.uncertainty->names;
+  }
+  if (vm.count("uncertain"))
+    for (const std::string& n : SplitNames(vm["uncertain"].as<std::string>()))
+      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  const double relative = vm["relative-std"].as<double>() / 100;
+  if (!(relative >= 0 && relative < 1)) throw UsageError("--relative-std must be in [0, 100) %");
+  CoefficientCovariance cov;
+  try {
+    cov = UncertaintyCovariance(s.file, names, relative);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--uncertain: ") + e.what());
+  }
+  UncertaintyOptions o;
+  o.speed = s.approach.speed;
+  if (vm.count("rps") || vm.count("rpm")) o.revolutions = s.approach.n;
+  o.environment = s.environment;
+  o.dt = s.integration.dt;
+  o.samples = vm["samples"].as<int>();
+  if (o.samples < 0) throw UsageError("--samples must be >= 0");
+  const UncertaintyResult r = PredictionUncertainty(s.file.ship, cov, m, o);
+  const double L = s.context.L;
+  std::printf(
+      "uncertainty of the indices from %zu coefficients (%zu with an assumed %.3g %% "
+      "relative standard deviation):\n",
+      cov.names.size(), cov.assumed.size(), relative * 100);
+  std::printf("  %-24s %12s %12s %20s\n", "index", "nominal", "sd (linear)",
+              o.samples ? "sampled mean +- sd" : "");
+  for (const IndexUncertainty& i : r.indices) {
+    const double k = i.unit == "m" ? 1 / L : i.unit == "rad" ? 1 / kDeg : 1;
+    const char* unit = i.unit == "m" ? "L" : i.unit == "rad" ? "deg" : i.unit.c_str();
+    const auto f = [&](const std::optional<double>& v) {
+      if (!v) return std::string("-");
+      char b[32];
+      std::snprintf(b, sizeof b, "%.4g", *v * k);
+      return std::string(b);
+    };
+    std::string sampled;
+    if (o.samples) sampled = f(i.mean) + " +- " + f(i.std);
+    std::printf("  %-24s %12s %12s %20s  %s%s\n", (i.name + " [" + unit + "]").c_str(),
+                f(i.nominal).c_str(), f(i.linear_std).c_str(), sampled.c_str(),
+                i.linear_note.c_str(),
+                i.missing ? (" (" + std::to_string(i.missing) + " draws without it)").c_str() : "");
+  }
+  if (o.samples)
+    std::printf("  %d draws simulated, %d rejected outside a physical bound, %d failed\n",
+                r.simulated, r.rejected, r.failed);
+  for (const std::string& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
+}
 
 int Turn(const std::vector<std::string>& args) {
   po::options_description o("mmgkit turn SHIP [options]\nturning circle", HelpWidth(),
@@ -80,7 +165,7 @@ int Turn(const std::vector<std::string>& args) {
       "end of the turn: heading change [deg]");
   add("duration", po::value<double>(), "end of the turn: time [s] (whichever comes first)");
   add("pull-out", "after the turn, put the rudder amidships and record the pull-out");
-  o.add(SimulationOptions()).add(OutputOptions());
+  o.add(SimulationOptions()).add(OutputOptions()).add(UncertaintyOptionsDescription());
   const auto parsed = ParseOrHelp(args, o, "ship");
   if (!parsed) return 0;
   const po::variables_map& vm = *parsed;
@@ -98,6 +183,7 @@ int Turn(const std::vector<std::string>& args) {
   WriteRunOutputs(
       vm, AnalyzeRun("turn", title, th, false, 0, s.context.L, s.context.max_rudder, s.context.imo),
       s.context.L, &s.context);
+  PrintUncertainty(vm, s, TurnManoeuvre(turn));
   return 0;
 }
 
@@ -112,7 +198,7 @@ int ZigZagCommand(const std::vector<std::string>& args) {
   add("check", po::value<double>(), "check angle of heading deviation [deg] (default: rudder)");
   add("first", po::value<std::string>()->default_value("starboard"), "port or starboard first");
   add("reversals", po::value<int>()->default_value(4), "number of rudder reversals");
-  o.add(SimulationOptions()).add(OutputOptions());
+  o.add(SimulationOptions()).add(OutputOptions()).add(UncertaintyOptionsDescription());
   const auto parsed = ParseOrHelp(args, o, "ship");
   if (!parsed) return 0;
   const po::variables_map& vm = *parsed;
@@ -132,6 +218,7 @@ int ZigZagCommand(const std::vector<std::string>& args) {
                   AnalyzeRun("zigzag", title, th, true, z.check, s.context.L, s.context.max_rudder,
                              s.context.imo),
                   s.context.L, &s.context);
+  PrintUncertainty(vm, s, ZigZagManoeuvre(z));
   return 0;
 }
 
@@ -340,6 +427,14 @@ std::string FitTable(const FitResult& fit) {
   std::snprintf(buf, sizeof buf, "rms residual %.4g over %d residuals, %.3f s, %s\n", fit.rms,
                 fit.residuals, fit.seconds, fit.Status().c_str());
   os << buf;
+  if (fit.serial_correlation_factor != 1) {
+    std::snprintf(buf, sizeof buf,
+                  "standard errors include a factor %.3g for serially correlated residuals (about "
+                  "%.0f residuals per independent one)\n",
+                  fit.serial_correlation_factor,
+                  fit.serial_correlation_factor * fit.serial_correlation_factor);
+    os << buf;
+  }
   for (const std::string& w : fit.warnings) os << "warning: " << w << "\n";
   if (!fit.usable())
     os << "\n*** THE FIT IS NOT A RESULT: " << fit.Status()
@@ -366,6 +461,24 @@ void WriteFittedShip(const std::string& path, const ShipFile& ship, const FitRes
     std::snprintf(buf, sizeof buf, " (std error %.3g; fit ", fit.std_errors[k]);
     out.sources[fit.names[k]] = "identified from " + what + buf + fit.Status() +
                                 (fit.usable() ? ")" : ", accepted with --accept-unconverged)");
+  }
+  // The fit's covariance, so that `turn --uncertainty` can propagate it (determined ones only).
+  CoefficientUncertainty u;
+  u.source = "identified from " + what + " (covariance of the fit, " + fit.Status() + ")";
+  std::vector<int> kept;
+  for (std::size_t k = 0; k < fit.names.size(); ++k)
+    if (std::isfinite(fit.std_errors[k]) && fit.std_errors[k] > 0) kept.push_back(k);
+  if (!kept.empty()) {
+    u.correlation.resize(kept.size(), kept.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      u.names.push_back(fit.names[kept[i]]);
+      u.std_errors.push_back(fit.std_errors[kept[i]]);
+      for (std::size_t j = 0; j < kept.size(); ++j)
+        u.correlation(i, j) =  // symmetric to the last bit (the reader checks it exactly)
+            i == j ? 1.0
+                   : 0.5 * (fit.correlation(kept[i], kept[j]) + fit.correlation(kept[j], kept[i]));
+    }
+    out.uncertainty = u;
   }
   if (scale != 1) FroudeScale(out, 1 / scale);
   std::ostringstream os;
@@ -458,12 +571,19 @@ int IdentifyTrials(const std::vector<std::string>& args) {
   add("log", po::value<std::vector<std::string>>(), "a trial log (repeat for several)");
   add("fit", po::value<std::string>(), "comma-separated names, e.g. hull.Y_v,hull.N_r");
   add("segment", po::value<double>()->default_value(10, "10"), "multiple-shooting segment [L/U]");
-  add("dt", po::value<double>(),
-      "RK4 time step [s] (default 0.05 L/U at each log's initial speed)");
+  add("dt", po::value<double>(), "RK4 time step [s] (default 0.05 L/U at each log's mean speed)");
   add("step", po::value<double>(), "deprecated: RK4 step in L/U (use --dt in seconds)");
   add("prior", po::value<double>()->default_value(0, "0"),
       "Gaussian prior on each fitted coefficient: relative standard deviation (0: none)");
-  add("rudder-offset", "also estimate each log's neutral rudder offset");
+  add("rudder-offset",
+      "also estimate each log's neutral rudder offset (not carried into the fitted ship file; "
+      "--asymmetry is)");
+  add("asymmetry",
+      "also fit the propeller's ahead yaw moment propeller_lateral.N_T (the asymmetry that makes "
+      "a single-screw ship need a neutral rudder angle), carried into the fitted ship file");
+  add("validate", po::value<std::vector<std::string>>(),
+      "a held-out log (repeat): after the fit, its indices predicted with the start and the "
+      "fitted coefficients beside the measured ones");
   add("sigma-psi", po::value<double>()->default_value(0.2, "0.2"), "heading noise [deg]");
   add("sigma-r", po::value<double>()->default_value(0.01, "0.01"), "yaw-rate noise [deg/s]");
   add("sigma-uv", po::value<double>()->default_value(0.02, "0.02"), "velocity noise [m/s]");
@@ -477,7 +597,22 @@ int IdentifyTrials(const std::vector<std::string>& args) {
   const po::variables_map& vm = *parsed;
   if (!vm.count("ship") || !vm.count("log") || !vm.count("fit"))
     throw UsageError("give SHIP, --log FILE and --fit NAMES");
-  const ShipFile ship = LoadShipFrom(vm, "ship");
+  ShipFile ship = LoadShipFrom(vm, "ship");
+  std::string fit_list = vm["fit"].as<std::string>();
+  if (vm.count("asymmetry")) {
+    if (!ship.ship.lateral_given) {
+      // A propeller_lateral section with the ahead walk alone; its other terms stay 0.
+      ship.ship.lateral_given = true;
+      ship.ship.propeller_lateral = PropellerLateralCoefficients<double>();
+      ship.ship.propeller_lateral.Visit([&](const char* n, double&, Constraint) {
+        ship.sources[std::string("propeller_lateral.") + n] =
+            "not given: 0 (section added by identify trials --asymmetry for N_T)";
+      });
+    }
+    const std::vector<std::string> listed = SplitNames(fit_list);
+    if (std::find(listed.begin(), listed.end(), "propeller_lateral.N_T") == listed.end())
+      fit_list += ",propeller_lateral.N_T";
+  }
   std::vector<TimeHistory> logs;
   const std::vector<std::string> paths = vm["log"].as<std::vector<std::string>>();
   for (const std::string& path : paths) {
@@ -506,11 +641,18 @@ int IdentifyTrials(const std::vector<std::string>& args) {
   options.progress = [](int it, double cost, double step, double t) {
     std::printf("iteration %3d  cost %.6e  step %.3e  %.3f s\n", it, cost, step, t);
   };
-  const FitResult fit =
-      FitTrials(ship.ship, logs, FitNames(ship.ship, vm["fit"].as<std::string>()), options);
+  const FitResult fit = FitTrials(ship.ship, logs, FitNames(ship.ship, fit_list), options);
   std::cout << FitTable(fit);
   for (std::size_t i = 0; i < fit.rudder_offsets.size(); ++i)
     std::printf("rudder offset of %s: %.3f deg\n", paths[i].c_str(), fit.rudder_offsets[i] / kDeg);
+  if (!fit.rudder_offsets.empty())
+    std::printf(
+        "note: the rudder offsets belong to these logs and are not in the fitted ship file; its "
+        "predictions assume a symmetric ship (--asymmetry fits the propeller's yaw moment "
+        "instead)\n");
+  if (vm.count("validate"))
+    std::cout << HeldOutTable(ship.ship, ApplyFit(ship.ship, fit), ship.name,
+                              vm["validate"].as<std::vector<std::string>>());
   std::fflush(stdout);
   RequireUsable(fit, vm);
   if (vm.count("output")) {
@@ -572,6 +714,8 @@ int main(int argc, char** argv) {
     if (command == "sensitivity") return SensitivityCommand(args);
     if (command == "run") return ScenarioCommand(args);
     if (command == "checkhelm") return CheckHelmCommand(args);
+    if (command == "compare") return CompareCommand(args);
+    if (command == "validate") return ValidateCommand(args);
     if (command == "identify") return Identify(args);
     std::cerr << "mmgkit: unknown command '" << command << "'\n\n" << kUsage;
     return 2;

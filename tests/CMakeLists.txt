@@ -22,8 +22,11 @@ add_executable(mmgkit_tests
   simulate/imo_test.cc
   simulate/spectra_test.cc
   simulate/environment_test.cc
+  simulate/uncertainty_test.cc
+  simulate/replay_test.cc
   database/ship_file_test.cc
   database/trial_log_test.cc
+  database/frt_log_test.cc
   database/particulars_file_test.cc
   database/scenario_file_test.cc
   estimators/rudder_test.cc
@@ -37,6 +40,7 @@ add_executable(mmgkit_tests
   estimators/estimate_test.cc
   estimators/interaction_test.cc
   estimators/random_hulls_test.cc
+  estimators/across_ships_test.cc
   identify/jacobian_test.cc
   identify/captive_test.cc
   identify/trials_test.cc

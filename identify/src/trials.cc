@@ -24,7 +24,8 @@ struct Segment {
   std::vector<double> delta, n;      // at every half step: 2 K + 1 values
   std::vector<double> u, v, r, psi;  // measured at the K + 1 grid points
   bool has_next = false;             // continuity with the next segment's state
-  int log = 0;                       // which log (for its rudder offset)
+  int log = 0;                       // which log (for its rudder offset and wind)
+  double t0 = 0;                     // time of the first grid point [s]
 };
 
 // Linear interpolation in a time history (clamped).
@@ -50,8 +51,8 @@ Sample At(const std::vector<Sample>& s, double t) {
 class SegmentResidual {
  public:
   SegmentResidual(const Ship<double>& ship, const std::vector<int>& positions,
-                  const Segment& segment, const TrialFitOptions& o)
-      : ship_(ship), positions_(positions), seg_(segment), o_(o) {}
+                  const Segment& segment, const Environment& environment, const TrialFitOptions& o)
+      : ship_(ship), positions_(positions), seg_(segment), env_(environment), o_(o) {}
 
   // Parameter blocks: coefficients, this segment's state, [the next one's], [the log's offset].
   int offset_block() const { return seg_.has_next ? 3 : 2; }
@@ -63,7 +64,7 @@ class SegmentResidual {
   // parameters[0]: coefficients; [1]: this segment's initial state; [2]: the next one's.
   template <typename T>
   bool operator()(T const* const* parameters, T* residuals) const {
-    const MmgModel<T> model(detail::WithValues<T>(ship_, positions_, parameters[0]));
+    const MmgModel<T> model(detail::WithValues<T>(ship_, positions_, parameters[0]), env_);
     State<T> x = State<T>::Zero();
     x[kU] = parameters[1][0];
     x[kV] = parameters[1][1];
@@ -76,10 +77,13 @@ class SegmentResidual {
     const T offset = o_.fit_rudder_offset ? parameters[offset_block()][0] : T(0);
     T* res = residuals;
     for (std::size_t k = 0; k < steps; ++k) {
-      // RK4 with the measured rudder and revolutions at the stage times.
-      const Controls c0{seg_.delta[2 * k], seg_.n[2 * k]};
-      const Controls c1{seg_.delta[2 * k + 1], seg_.n[2 * k + 1]};
-      const Controls c2{seg_.delta[2 * k + 2], seg_.n[2 * k + 2]};
+      // RK4 with the measured rudder and revolutions (and the log's wind) at the stage times.
+      Controls c0{seg_.delta[2 * k], seg_.n[2 * k]};
+      Controls c1{seg_.delta[2 * k + 1], seg_.n[2 * k + 1]};
+      Controls c2{seg_.delta[2 * k + 2], seg_.n[2 * k + 2]};
+      c0.t = c1.t = c2.t = seg_.t0 + k * h;
+      c1.stage = 0.5 * h;
+      c2.stage = h;
       x[kDelta] = c0.rudder_command - offset;
       const State<T> k1 = model.Derivative(x, c0);
       State<T> xs = x + (0.5 * h) * k1;
@@ -111,6 +115,7 @@ class SegmentResidual {
   const Ship<double>& ship_;
   const std::vector<int>& positions_;
   const Segment& seg_;
+  const Environment& env_;
   const TrialFitOptions& o_;
 };
 
@@ -164,8 +169,11 @@ FitResult FitTrials(const Ship<double>& ship, const std::vector<TimeHistory>& lo
   for (const TimeHistory& log : logs) {
     const std::vector<Sample>& s = log.samples;
     if (s.size() < 10) throw std::invalid_argument("a trial log has fewer than 10 samples");
-    const double U = std::hypot(s.front().u, s.front().v);
-    if (!(U > 0)) throw std::invalid_argument("a trial log starts at rest");
+    // The log's mean speed sets the segments and the default step (a free-running model may
+    // start almost at rest and gather way).
+    double U = 0;
+    for (const Sample& a : s) U += std::hypot(a.u, a.v) / s.size();
+    if (!(U > 0)) throw std::invalid_argument("a trial log never moves");
     const double h = o.dt > 0 ? o.dt : o.step * L / U;
     const int per_segment = std::max(2, static_cast<int>(std::round(o.segment_length * L / U / h)));
     const int total = static_cast<int>((s.back().t - s.front().t) / h);
@@ -192,15 +200,29 @@ FitResult FitTrials(const Ship<double>& ship, const std::vector<TimeHistory>& lo
       }
       seg.has_next = start + per_segment + 2 <= total;
       seg.log = static_cast<int>(&log - &logs[0]);
+      seg.t0 = t0;
       segments.push_back(seg);
       states.push_back({seg.u[0], seg.v[0], seg.r[0], seg.psi[0]});
     }
   }
 
+  // Each log's measured wind (when the ship has wind data), as in a replay (simulate/replay.h).
+  std::vector<Environment> environments(logs.size());
+  fit.measured_wind = 0;
+  for (std::size_t i = 0; i < logs.size(); ++i)
+    if (o.measured_wind && !logs[i].wind_time.empty() && ship.wind.given()) {
+      environments[i].wind.history_time = logs[i].wind_time;
+      environments[i].wind.history_speed = logs[i].wind_speed;
+      environments[i].wind.history_from = logs[i].wind_from;
+      ++fit.measured_wind;
+    }
+
   ceres::Problem problem;
+  std::vector<ceres::ResidualBlockId> segment_blocks;
   problem.AddParameterBlock(theta.data(), p);  // first, so the Jacobian's first columns are it
   for (std::size_t i = 0; i < segments.size(); ++i) {
-    auto* functor = new SegmentResidual(ship, positions, segments[i], o);
+    auto* functor =
+        new SegmentResidual(ship, positions, segments[i], environments[segments[i].log], o);
     auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, 4>(functor);
     cost->AddParameterBlock(p);
     cost->AddParameterBlock(kSegmentState);
@@ -215,13 +237,13 @@ FitResult FitTrials(const Ship<double>& ship, const std::vector<TimeHistory>& lo
     }
     cost->SetNumResiduals(functor->num_residuals());
     fit.residuals += functor->num_residuals();
-    problem.AddResidualBlock(cost, nullptr, blocks);
+    segment_blocks.push_back(problem.AddResidualBlock(cost, nullptr, blocks));
   }
   if (o.prior_relative_sigma > 0) {
     PriorResidual prior;
     prior.mean = fit.initial;
     for (double m : fit.initial)
-      prior.sigma.push_back(o.prior_relative_sigma * std::max(std::abs(m), 1e-3));
+      prior.sigma.push_back(m != 0 ? o.prior_relative_sigma * std::abs(m) : 1e300);
     problem.AddResidualBlock(new PriorCost(prior), nullptr, theta.data());
     fit.residuals += p;
   }
@@ -255,7 +277,47 @@ FitResult FitTrials(const Ship<double>& ship, const std::vector<TimeHistory>& lo
   const Eigen::MatrixXd cov_all = CovarianceFromJacobian(J, all);
   for (int i : all.undetermined)
     if (i < p) fit.undetermined.push_back(i);
-  FinishFit(cov_all.topLeftCorner(p, p), static_cast<int>(J.cols()), fit);
+  // The residuals are not independent: the model's error at one step persists over many (a
+  // wrong N_r shows as a slow drift of the heading, not as noise). Treating them as white would
+  // make the standard errors far too small, so the covariance is scaled by the residuals'
+  // integrated autocorrelation time tau = 1 + 2 sum rho_k (Geyer's initial positive sequence:
+  // up to the first lag whose autocorrelation is not positive), the largest over the channels:
+  // the number of residuals that carry one independent piece of information.
+  {
+    ceres::Problem::EvaluateOptions eo;
+    eo.residual_blocks = segment_blocks;
+    std::vector<double> r;
+    problem.Evaluate(eo, nullptr, &r, nullptr, nullptr);
+    double tau = 1;
+    std::size_t at = 0;
+    std::vector<std::vector<double>> channel(4);
+    for (const Segment& seg : segments) {
+      const std::size_t steps = seg.u.size() - 1;
+      for (std::size_t k = 0; k < steps; ++k)
+        for (int c = 0; c < 4; ++c) channel[c].push_back(r[at + 4 * k + c]);
+      at += 4 * steps + (seg.has_next ? kSegmentState : 0);
+    }
+    for (const std::vector<double>& e : channel) {
+      const std::size_t n = e.size();
+      double mean = 0, var = 0;
+      for (double v : e) mean += v / n;
+      for (double v : e) var += (v - mean) * (v - mean) / n;
+      if (!(var > 0)) continue;
+      double t = 1;
+      for (std::size_t lag = 1; lag < n / 2; ++lag) {
+        double c = 0;
+        for (std::size_t i = 0; i + lag < n; ++i) c += (e[i] - mean) * (e[i + lag] - mean);
+        const double rho = c / (n * var);
+        if (!(rho > 0)) break;
+        t += 2 * rho;
+      }
+      tau = std::max(tau, t);
+    }
+    fit.serial_correlation_factor = std::sqrt(tau);
+  }
+  FinishFit(
+      cov_all.topLeftCorner(p, p) * (fit.serial_correlation_factor * fit.serial_correlation_factor),
+      static_cast<int>(J.cols()), fit);
   return fit;
 }
 

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -606,6 +607,97 @@ TEST(CliEnvironment, CourseKeepingStatisticsAreReproducible) {
   EXPECT_EQ(RunMmgkit("run tanker_course_keeping --json -").out, a.out);
   for (const char* s : {"car_carrier_beam_wind", "tanker_port_entry"})
     EXPECT_EQ(RunMmgkit(std::string("run ") + s).status, 0) << s;
+}
+
+}  // namespace
+}  // namespace mmgkit
+
+namespace mmgkit {
+namespace {
+
+// `compare` on a log the model itself made: the replay and the model's own manoeuvre both give
+// back the simulated run's indices (the same equations, the log's own inputs and execute).
+TEST(Cli, CompareASimulatedLogWithItsOwnModel) {
+  const fs::path csv = fs::path(::testing::TempDir()) / "compare_turn.csv";
+  const Result t = RunMmgkit("turn kvlcc2 --dt 1 --json - --csv " + csv.string());
+  ASSERT_EQ(t.status, 0) << t.out;
+  const nlohmann::json jt = nlohmann::json::parse(t.out);
+  const Result c = RunMmgkit("compare kvlcc2 " + csv.string() + " --dt 1 --json -");
+  ASSERT_EQ(c.status, 0) << c.out;
+  const nlohmann::json j = nlohmann::json::parse(c.out)["runs"][0];
+  EXPECT_EQ(j["type"], "turn");
+  EXPECT_TRUE(j["complete"].get<bool>());
+  bool found = false;
+  for (const auto& i : j["indices"])
+    if (i["key"] == "tactical_diameter_L") {
+      found = true;
+      const double td = jt["tactical_diameter_L"].get<double>();
+      // The CSV holds 7 significant digits; the replay interpolates the rudder ramp linearly
+      // between 1 s samples (replay_test.cc): far below the 0.01 L a reader can see.
+      EXPECT_NEAR(i["measured"].get<double>(), td, 1e-6);
+      EXPECT_NEAR(i["replayed"].get<double>(), td, 1e-3);
+      EXPECT_NEAR(i["predicted"].get<double>(), td, 1e-3);
+    }
+  EXPECT_TRUE(found);
+  EXPECT_LT(j["errors"]["rms_heading_deg"].get<double>(), 0.01);
+}
+
+// `validate` writes the report with every run's figure and both scatter plots; a bad --case
+// is a usage error and writes nothing.
+TEST(Cli, ValidateWritesTheReport) {
+  MMGKIT_SKIP_WITHOUT_SHARED();
+  const fs::path dir = fs::path(::testing::TempDir()) / "validation";
+  fs::remove_all(dir);
+  const std::string D = test::SharedPath("data/kvlcc2_simman2008/MARIN_FREE_KVLCC2_");
+  const Result r =
+      RunMmgkit("validate kvlcc2 " + D + "tc_35_m.dat " + D + "zz_10_m.dat -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f :
+       {"report.html", "tactical_diameter.svg", "overshoots.svg", "MARIN_FREE_KVLCC2_tc_35_m.svg",
+        "MARIN_FREE_KVLCC2_zz_10_m.svg", "MARIN_FREE_KVLCC2_zz_10_m.csv", "validation.json"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("src=\"MARIN_FREE_KVLCC2_zz_10_m.svg\""), std::string::npos);
+  EXPECT_NE(html.find("1st overshoot"), std::string::npos);
+  const fs::path bad = fs::path(::testing::TempDir()) / "validation_bad";
+  fs::remove_all(bad);
+  EXPECT_EQ(
+      RunMmgkit("validate kvlcc2 " + D + "tc_35_m.dat --case kvlcc2 -o " + bad.string()).status, 2);
+  EXPECT_FALSE(fs::exists(bad / "report.html"));
+}
+
+// identify trials --asymmetry --validate: the held-out table is printed, the fitted file carries
+// N_T and the fit's covariance, and `turn --uncertainty` propagates it (the two methods agree to
+// the sampling error of 300 draws, 1/sqrt(2 x 299) = 4 %, taken as 15 % for the linearisation's
+// own error on the small curvature of the index).
+TEST(Cli, IdentifyTrialsValidatesAndCarriesTheUncertainty) {
+  MMGKIT_SKIP_WITHOUT_SHARED();
+  const std::string D = test::SharedPath("data/kvlcc2_simman2008/MARIN_FREE_KVLCC2_");
+  const fs::path out = fs::path(::testing::TempDir()) / "fitted_validate.yaml";
+  fs::remove(out);
+  const Result r = RunMmgkit("identify trials kvlcc2 --log " + D + "tc_35_m.dat --log " + D +
+                             "zz_10_m.dat --fit hull.N_v,hull.N_r --asymmetry --validate " + D +
+                             "zz_-10_m.dat -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("held-out logs (not fitted)"), std::string::npos);
+  EXPECT_NE(r.out.find("held-out indices better"), std::string::npos);
+  EXPECT_NE(r.out.find("serially correlated residuals"), std::string::npos);
+  std::ifstream in(out);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(file.find("propeller_lateral:"), std::string::npos);
+  EXPECT_NE(file.find("uncertainty:"), std::string::npos);
+  const Result u = RunMmgkit("zigzag " + out.string() + " --uncertainty --samples 300");
+  ASSERT_EQ(u.status, 0) << u.out;
+  const std::size_t at = u.out.find("first_overshoot [deg]");
+  ASSERT_NE(at, std::string::npos) << u.out;
+  std::istringstream row(u.out.substr(at + 21));
+  double nominal = 0, linear = 0, mean = 0, sampled = 0;
+  std::string pm;
+  row >> nominal >> linear >> mean >> pm >> sampled;
+  EXPECT_GT(linear, 0);
+  EXPECT_NEAR(sampled, linear, 0.15 * linear) << u.out;
+  EXPECT_EQ(RunMmgkit("zigzag kvlcc2 --uncertainty").status, 2);  // no section: usage error
 }
 
 }  // namespace

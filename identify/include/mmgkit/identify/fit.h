@@ -20,6 +20,10 @@ struct FitResult {
   bool converged = false;
   std::string report;                  // Ceres' brief report
   std::vector<double> rudder_offsets;  // free-running fits: each log's estimated offset [rad]
+  int measured_wind = 0;               // free-running fits: logs fitted in their measured wind
+  // Free-running fits: the standard errors are multiplied by this, the square root of the
+  // residuals' integrated autocorrelation time (trials.cc); 1 for independent residuals.
+  double serial_correlation_factor = 1;
   // Standard error above |value|, or |correlation| above 0.95 with another parameter, or in a
   // direction the data do not see at all (then also listed in `undetermined`, with an infinite
   // standard error).

@@ -16,7 +16,7 @@
 namespace mmgkit {
 
 struct TrialFitOptions {
-  double segment_length = 10;  // segment duration in L/U
+  double segment_length = 10;  // segment duration in L/U (U: each log's mean speed)
   double step = 0.05;          // RK4 step in L/U (residuals at every step)
   double dt = 0;               // > 0: the RK4 step in seconds instead, for every log
   // Standard deviations of the measurement channels (residual weights).
@@ -30,6 +30,8 @@ struct TrialFitOptions {
   // Estimate each log's neutral rudder offset too (the rudder angle a slightly asymmetric ship
   // needs to run straight); the model sees the measured rudder minus it.
   bool fit_rudder_offset = false;
+  // Apply each log's measured true wind (TimeHistory::wind_*) when the ship has wind data.
+  bool measured_wind = true;
   int max_iterations = 50;
   std::function<void(int, double, double, double)> progress;  // (iteration, cost, step, s)
 };
