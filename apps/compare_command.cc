@@ -25,6 +25,9 @@ po::options_description ReplayOptionsDescription() {
   add("rudder-offset", po::value<double>()->default_value(0, "0"),
       "neutral rudder angle subtracted from the measured rudder [deg] (e.g. a fitted offset)");
   add("no-wind", "do not apply the log's measured wind");
+  add("type", po::value<std::string>()->default_value("auto"),
+      "turn, zigzag, none (replay errors only) or auto (a zig-zag if the rudder reverses, none if "
+      "it is not held at the order): how every log is analysed");
   return o;
 }
 
@@ -68,15 +71,24 @@ bool WantsHelp(const std::vector<std::string>& args, const po::options_descripti
   return false;
 }
 
+Analysis TypeFrom(const po::variables_map& vm) {
+  const std::string t = vm["type"].as<std::string>();
+  if (t == "auto") return Analysis::kAuto;
+  if (t == "turn") return Analysis::kTurn;
+  if (t == "zigzag") return Analysis::kZigZag;
+  if (t == "none") return Analysis::kNone;
+  throw UsageError("--type must be turn, zigzag, none or auto, got '" + t + "'");
+}
+
 std::vector<Comparison> CompareAll(const ShipFile& ship, const std::string& ship_path,
                                    const std::vector<std::string>& logs,
-                                   const ReplayOptions& options) {
+                                   const ReplayOptions& options, Analysis analysis) {
   std::vector<Comparison> out;
   for (const std::string& path : logs) {
     TimeHistory log = ReadTrialLog(path);
     for (const std::string& w : log.warnings) std::cerr << "warning: " << path << ": " << w << "\n";
-    out.push_back(
-        CompareLog(ship.ship, ship.name, ship_path, std::move(log), path, Environment(), options));
+    out.push_back(CompareLog(ship.ship, ship.name, ship_path, std::move(log), path, Environment(),
+                             options, analysis));
     out.back().id = PortableName(fs::path(path).stem().string());
     // Two logs of the same name (from different folders) keep distinct figure files.
     int copy = 1;
@@ -111,7 +123,7 @@ int CompareCommand(const std::vector<std::string>& args) {
   const ShipFile ship = LoadShipFrom(vm, "ship");
   const std::vector<Comparison> runs =
       CompareAll(ship, vm["ship"].as<std::string>(), vm["log"].as<std::vector<std::string>>(),
-                 ReplayOptionsFrom(vm));
+                 ReplayOptionsFrom(vm), TypeFrom(vm));
   nlohmann::json j;
   j["mmgkit"] = MMGKIT_VERSION;
   j["runs"] = nlohmann::json::array();
@@ -163,8 +175,9 @@ int ValidateCommand(const std::vector<std::string>& args) {
   if (!vm.count("output")) throw UsageError("give the report's folder with -o DIR");
   const ReplayOptions options = ReplayOptionsFrom(vm);
   const ShipFile ship = LoadShipFrom(vm, "ship");
-  std::vector<Comparison> runs = CompareAll(ship, vm["ship"].as<std::string>(),
-                                            vm["log"].as<std::vector<std::string>>(), options);
+  std::vector<Comparison> runs =
+      CompareAll(ship, vm["ship"].as<std::string>(), vm["log"].as<std::vector<std::string>>(),
+                 options, TypeFrom(vm));
   if (vm.count("uncertainty") || vm.count("uncertain")) {
     std::vector<std::string> names;
     if (vm.count("uncertainty")) {
@@ -208,7 +221,8 @@ int ValidateCommand(const std::vector<std::string>& args) {
         logs.push_back(rest.substr(a, b - a));
         a = b + 1;
       }
-      for (Comparison& r : CompareAll(other, path, logs, options)) runs.push_back(std::move(r));
+      for (Comparison& r : CompareAll(other, path, logs, options, TypeFrom(vm)))
+        runs.push_back(std::move(r));
       title += ", " + other.name;
     }
   title = vm.count("title") ? vm["title"].as<std::string>() : "Validation: " + title;
@@ -256,10 +270,14 @@ std::string HeldOutTable(const Ship<double>& start, const Ship<double>& fitted,
     for (const std::string& w : log.warnings) std::cerr << "warning: " << path << ": " << w << "\n";
     const Comparison a = CompareLog(start, ship_name, "", log, path, Environment(), {});
     const Comparison b = CompareLog(fitted, ship_name, "", std::move(log), path, Environment(), {});
-    os << "  " << path << " (" << (a.zigzag ? "zig-zag" : "turn") << ")\n";
+    os << "  " << path << " ("
+       << (!a.analysed ? "replay only"
+           : a.zigzag  ? "zig-zag"
+                       : "turn")
+       << ")\n";
     std::snprintf(buf, sizeof buf, "    %-30s %9s %9s %9s %9s %9s\n", "index", "measured", "start",
                   "fitted", "error st", "error fit");
-    os << buf;
+    if (!a.indices.empty()) os << buf;
     for (std::size_t k = 0; k < a.indices.size() && k < b.indices.size(); ++k) {
       const IndexPair& i = a.indices[k];
       const IndexPair& j = b.indices[k];

@@ -137,10 +137,15 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
     for (const Sample& p : s) top = std::max(top, std::hypot(p.u, p.v));
     step.speed_limit = 5 * top;  // the log's speeds, not only the execute's (a model from rest)
     const double rest = s.back().t - e.time;
+    // The order's angle: the largest the log reaches (on the first side for a turn). A helmsman
+    // may reach it in steps, whose first plateau is the execute's.
+    double rudder = 0;
+    for (const Sample& p : s)
+      rudder = std::max(rudder, zigzag ? std::abs(p.delta) : e.side * p.delta);
     if (zigzag) {
       const ZigZagIndices z = AnalyzeZigZag(log);
       ZigZag order;
-      order.rudder = std::abs(e.rudder);
+      order.rudder = rudder;
       order.check = z.check;
       order.first_side = e.side;
       order.reversals = std::max(2, static_cast<int>(z.reversal_times.size()));
@@ -149,7 +154,7 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
       out = SimulateZigZag(model, a, order, step);
     } else {
       TurningCircle order;
-      order.rudder = std::abs(e.rudder);
+      order.rudder = rudder;
       order.side = e.side;
       order.heading_change = 4 * kPi;
       order.duration = rest;
@@ -158,6 +163,12 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
     }
     c.own_speed = a.speed;
     c.own_revolutions = a.n;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "the model's own manoeuvre: %.1f deg rudder to %s first, from %.3g m/s at %.4g "
+                  "rps, from t = %.1f s",
+                  rudder / kDegree, e.side > 0 ? "starboard" : "port", a.speed, a.n, e.time);
+    notes.push_back(buf);
     for (Sample& p : out.samples) {
       p.t += e.time;
       p.x += e.x;
@@ -172,8 +183,10 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
   return out;
 }
 
-// Where the manoeuvre of a log begins: at the first order of at least half the log's largest
-// rudder angle, back to where the rudder began to move that way (a ramp, flat parts included).
+// Where the manoeuvre of a log begins: at the first order of at least 0.8 of the log's largest
+// rudder angle (a helmsman's corrections in the pond reach 22 deg before a 35 deg turn), back to
+// where the rudder began to move that way from amidships, its own side or a small neutral angle
+// on the other (a ramp, flat parts included).
 // Rudder moved before it (a helmsman's small corrections while a free-running model gathers
 // way) is the approach. Returns the index of the first sample to keep (0: the log starts with
 // the manoeuvre).
@@ -181,11 +194,15 @@ std::size_t ManoeuvreStart(const std::vector<Sample>& s) {
   double largest = 0;
   for (const Sample& a : s) largest = std::max(largest, std::abs(a.delta));
   std::size_t big = 0;
-  while (big < s.size() && std::abs(s[big].delta) < 0.5 * largest) ++big;
+  while (big < s.size() && std::abs(s[big].delta) < 0.8 * largest) ++big;
   if (big >= s.size()) return 0;
   const double way = s[big].delta > 0 ? 1 : -1;
   std::size_t start = big;
-  while (start > 0 && way * (s[start].delta - s[start - 1].delta) >= 0) --start;
+  while (start > 0 && way * (s[start].delta - s[start - 1].delta) >= 0 &&
+         (way * s[start - 1].delta >= 0 || std::abs(s[start - 1].delta) <= 0.1 * largest))
+    --start;
+  // A step within one sample from the other side: keep the sample before it, for the neutral.
+  if (start > 0 && std::abs(s[start].delta) > 0.1 * largest) --start;
   // Keep it only if the rudder moved before (else the log's own start is the approach).
   for (std::size_t i = 0; i < start; ++i)
     if (std::abs(s[i].delta - s.front().delta) > 0.5 * kDegree) return start;
@@ -194,9 +211,32 @@ std::size_t ManoeuvreStart(const std::vector<Sample>& s) {
 
 }  // namespace
 
+double StandardManoeuvreShare(const TimeHistory& log, bool zigzag) {
+  const Execute e = FindExecute(log);
+  const std::vector<Sample>& s = log.samples;
+  double order = 0;
+  for (const Sample& a : s) order = std::max(order, zigzag ? std::abs(a.delta) : e.side * a.delta);
+  const auto off = [&](const Sample& a) {
+    return zigzag ? std::abs(std::abs(a.delta) - order) : std::abs(a.delta - e.side * order);
+  };
+  // To the last time at the order: a pull-out or the end of a run comes after.
+  double end = e.time;
+  for (const Sample& a : s)
+    if (off(a) <= 2 * kDegree) end = a.t;
+  double at = 0, total = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (s[i].t <= e.time || s[i].t > end) continue;
+    const double dt = s[i].t - s[i - 1].t;
+    total += dt;
+    if (off(s[i]) <= 2 * kDegree) at += dt;
+  }
+  return total > 0 ? at / total : 0;
+}
+
 Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
                       const std::string& ship_path, TimeHistory log, const std::string& log_path,
-                      const Environment& environment, const ReplayOptions& options) {
+                      const Environment& environment, const ReplayOptions& options,
+                      Analysis analysis) {
   Comparison c;
   c.ship = ship_name;
   c.ship_path = ship_path;
@@ -208,7 +248,7 @@ Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "compared from t = %.1f s, where the rudder began to move to the first order of "
-                  "at least half the largest angle; the %.0f s before (the approach, with small "
+                  "at least 0.8 of the largest angle; the %.0f s before (the approach, with "
                   "rudder corrections) are left out",
                   log.samples[start].t, log.samples[start].t - log.samples.front().t);
     c.notes.push_back(buf);
@@ -230,10 +270,33 @@ Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
                   options.rudder_offset / kDegree);
     c.notes.push_back(buf);
   }
-  c.zigzag = LooksLikeZigZag(c.measured);
+  c.analysed = analysis != Analysis::kNone;
+  c.zigzag = analysis == Analysis::kZigZag;
+  if (analysis == Analysis::kAuto) {
+    try {
+      c.zigzag = LooksLikeZigZag(c.measured);
+      const double share = StandardManoeuvreShare(c.measured, c.zigzag);
+      // A turn holds its rudder (the share is the time after the execute less the ramp); a
+      // zig-zag also spends its reversals in transit (MARIN's 10/10: 0.86; the pond's: 0.7-0.9).
+      if (share < (c.zigzag ? 0.6 : 0.8)) {
+        c.analysed = false;
+        char buf[240];
+        std::snprintf(buf, sizeof buf,
+                      "not a standard %s: the rudder is at the order's angle only %.0f %% of the "
+                      "time after the execute; replay errors only (--type turn or zigzag to "
+                      "analyse it all the same)",
+                      c.zigzag ? "zig-zag" : "turn", 100 * share);
+        c.notes.push_back(buf);
+      }
+    } catch (const std::exception& e) {
+      c.analysed = false;
+      c.notes.push_back(std::string("no execute: ") + e.what() + "; replay errors only");
+    }
+  }
   // The measured run over the span the replay covered.
   TimeHistory measured_span = c.measured;
   measured_span.samples.resize(c.replay.simulated.samples.size());
+  if (!c.analysed) return c;
   c.manoeuvre = OwnManoeuvre(ship, c.measured, c.zigzag, c);
   const char* what = c.zigzag ? "a zig-zag" : "a turn";
   // The measured run first: it decides which indices there are.
@@ -401,7 +464,7 @@ nlohmann::json ComparisonJson(const Comparison& c) {
   j["log"] = c.log_path;
   j["ship"] = c.ship;
   j["ship_file"] = c.ship_path;
-  j["type"] = c.zigzag ? "zigzag" : "turn";
+  j["type"] = !c.analysed ? "none" : c.zigzag ? "zigzag" : "turn";
   j["complete"] = c.replay.complete;
   j["measured_wind_applied"] = c.replay.used_wind;
   nlohmann::json idx = nlohmann::json::array();
@@ -435,7 +498,11 @@ nlohmann::json ComparisonJson(const Comparison& c) {
 
 std::string ComparisonText(const Comparison& c) {
   std::ostringstream os;
-  os << c.id << " (" << (c.zigzag ? "zig-zag" : "turn") << "), " << c.ship << ":\n";
+  os << c.id << " ("
+     << (!c.analysed ? "replay only"
+         : c.zigzag  ? "zig-zag"
+                     : "turn")
+     << "), " << c.ship << ":\n";
   char buf[256];
   std::snprintf(buf, sizeof buf, "  %-30s %10s %14s %10s %10s\n", "index", "measured", "predicted",
                 "difference", "replayed");

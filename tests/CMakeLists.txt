@@ -45,7 +45,8 @@ add_executable(mmgkit_tests
   identify/captive_test.cc
   identify/trials_test.cc
   apps/svg_plot_test.cc
-  apps/cli_test.cc)
+  apps/cli_test.cc
+  apps/validation_test.cc)
 target_include_directories(mmgkit_tests PRIVATE ${PROJECT_SOURCE_DIR})  # "tests/test_data.h"
 target_compile_definitions(mmgkit_tests PRIVATE
   MMGKIT_SHARED_DIR="${MMGKIT_SHARED_DIR}"

@@ -35,8 +35,9 @@ struct Comparison {
   std::string log_path;  // as given
   std::string ship;      // ship name
   std::string ship_path;
-  double L = 0;         // [m]
-  bool zigzag = false;  // analysed as a zig-zag (the rudder reverses), else as a turn
+  double L = 0;          // [m]
+  bool zigzag = false;   // analysed as a zig-zag (the rudder reverses), else as a turn
+  bool analysed = true;  // indices and the own manoeuvre made (else replay errors only)
   TimeHistory measured;
   Replay replay;
   ReplayErrors errors;
@@ -51,10 +52,22 @@ struct Comparison {
   std::vector<std::string> notes;  // what qualifies the numbers: analysis failures, wind, ...
 };
 
-// Replays `log` through the ship (of length L) and analyses both as a turn or a zig-zag.
+// How a log is analysed: as a turn, a zig-zag, not at all (replay errors only: random orders,
+// berthing), or by its rudder (kAuto: a zig-zag if the rudder reverses; neither if after the
+// execute the rudder does not stay at one angle, or switch between +- one angle, most of the
+// time: StandardManoeuvreShare).
+enum class Analysis { kAuto, kTurn, kZigZag, kNone };
+
+// The share of the time from the execute to the last time at the order (a pull-out or the end
+// of a run comes after) the rudder spends within 2 deg of the order: its largest angle on the
+// first side for a turn, +- its largest angle for a zig-zag.
+double StandardManoeuvreShare(const TimeHistory& log, bool zigzag);
+
+// Replays `log` through the ship (of length L) and analyses both as `analysis` says.
 Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
                       const std::string& ship_path, TimeHistory log, const std::string& log_path,
-                      const Environment& environment, const ReplayOptions& options);
+                      const Environment& environment, const ReplayOptions& options,
+                      Analysis analysis = Analysis::kAuto);
 
 // Fills each predicted index's standard deviation (IndexPair::predicted_sd) by propagating
 // `coefficients` through the model's own manoeuvre, linearised (simulate/uncertainty.h); a note
