@@ -9,6 +9,8 @@
 #include "mmgkit/database/trial_log.h"
 #include "mmgkit/identify/captive.h"
 #include "mmgkit/identify/trials.h"
+#include "mmgkit/simulate/replay.h"
+#include "mmgkit/simulate/uncertainty.h"
 
 namespace mmgkit {
 namespace {
@@ -52,6 +54,30 @@ void BM_FitTrialsThreeMarinLogs(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(FitTrials(ship, logs, names, o));
 }
 BENCHMARK(BM_FitTrialsThreeMarinLogs)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Replaying a measured log (compare, validate, identify --validate): MARIN's 10/10 zig-zag,
+// 3 840 samples of 0.135 s, RK4 with the measured inputs at every stage.
+void BM_ReplayMarinZigZag(benchmark::State& state) {
+  const Ship<double> ship = LoadShipFile(MMGKIT_DATA_DIR "/ships/kvlcc2.yaml").ship;
+  const TimeHistory log =
+      ReadMarinFreeRunning(Shared("data/kvlcc2_simman2008/MARIN_FREE_KVLCC2_zz_10_m.dat"));
+  for (auto _ : state) benchmark::DoNotOptimize(ReplayLog(ship, log));
+}
+BENCHMARK(BM_ReplayMarinZigZag)->Unit(benchmark::kMillisecond);
+
+// The uncertainty of a 10/10 zig-zag's indices from four coefficients: linearised (9 runs) and
+// with 300 draws.
+void BM_ZigZagUncertainty(benchmark::State& state) {
+  const ShipFile f = LoadShipFile(MMGKIT_DATA_DIR "/ships/kvlcc2.yaml");
+  const CoefficientCovariance cov =
+      UncertaintyCovariance(f, {"hull.Y_v", "hull.Y_r", "hull.N_v", "hull.N_r"}, 0.02);
+  UncertaintyOptions o;
+  o.speed = f.approach_speed;
+  o.samples = static_cast<int>(state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(PredictionUncertainty(f.ship, cov, ZigZagManoeuvre(ZigZag{}), o));
+}
+BENCHMARK(BM_ZigZagUncertainty)->Arg(0)->Arg(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace mmgkit
