@@ -170,14 +170,62 @@ po::variables_map Parse(const std::vector<std::string>& args, const po::options_
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(o).positional(pos).run(), vm);
   po::notify(vm);
-  // No quantity on the command line may be infinite or NaN ("--length inf" would make every
-  // index 0).
+  RequireFiniteNumbers(vm);
+  return vm;
+}
+
+// No quantity on the command line may be infinite or NaN ("--length inf" would make every
+// index 0).
+void RequireFiniteNumbers(const po::variables_map& vm) {
   for (const auto& [name, value] : vm) {
     const double* d = boost::any_cast<double>(&value.value());
     if (d && !std::isfinite(*d))
       throw UsageError("--" + name + " must be a finite number, got " + std::to_string(*d));
   }
-  return vm;
+}
+
+po::options_description CoefficientUncertaintyOptions() {
+  po::options_description o("uncertainty of the predicted indices (docs/uncertainty.md)");
+  auto add = o.add_options();
+  add("uncertainty",
+      "propagate the ship file's coefficient uncertainty (its uncertainty section, as identify "
+      "trials -o writes it) to the indices");
+  add("uncertain", po::value<std::string>(),
+      "comma-separated coefficients with an assumed relative standard deviation (estimated "
+      "ones), beside the file's section");
+  add("relative-std", po::value<double>()->default_value(10, "10"),
+      "the assumed relative standard deviation of --uncertain coefficients [%]");
+  return o;
+}
+
+std::optional<CoefficientCovariance> CoefficientCovarianceFrom(const po::variables_map& vm,
+                                                               const ShipFile& file) {
+  if (!vm.count("uncertainty") && !vm.count("uncertain")) return std::nullopt;
+  std::vector<std::string> names;
+  if (vm.count("uncertainty")) {
+    if (!file.uncertainty)
+      throw UsageError("--uncertainty: " + file.path +
+                       " has no uncertainty section (a file written by identify trials -o has "
+                       "one); without it, name coefficients with --uncertain alone");
+    names = file.uncertainty->names;
+  }
+  if (vm.count("uncertain")) {
+    const std::string list = vm["uncertain"].as<std::string>();
+    for (std::size_t a = 0; a <= list.size();) {
+      const std::size_t b = std::min(list.find(',', a), list.size());
+      const std::string n = list.substr(a, b - a);
+      if (n.empty()) throw UsageError("--uncertain has an empty name: '" + list + "'");
+      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+      a = b + 1;
+    }
+  }
+  const double relative = vm["relative-std"].as<double>() / 100;
+  if (!(relative >= 0 && relative < 1)) throw UsageError("--relative-std must be in [0, 100) %");
+  try {
+    return UncertaintyCovariance(file, names, relative);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--uncertain: ") + e.what());
+  }
 }
 
 // A folder or file name from a ship name: letters, digits, '.', '-' and '_' only ("KVLCC2

@@ -39,6 +39,13 @@ po::options_description SimulationOptions();
 po::options_description OutputOptions();
 po::variables_map Parse(const std::vector<std::string>& args, const po::options_description& o,
                         const char* positional_name);
+// UsageError for a number option that is infinite or NaN.
+void RequireFiniteNumbers(const po::variables_map& vm);
+// --uncertainty, --uncertain NAMES, --relative-std PCT, and the covariance they give for `file`
+// (none when neither is given); UsageError for what cannot be propagated.
+po::options_description CoefficientUncertaintyOptions();
+std::optional<CoefficientCovariance> CoefficientCovarianceFrom(const po::variables_map& vm,
+                                                               const ShipFile& file);
 std::string PortableName(const std::string& name);
 std::string Dump(const nlohmann::json& j);
 // Adds the --json file to the set and commits it; prints the JSON (--json -) or else the text.

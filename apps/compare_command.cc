@@ -21,7 +21,9 @@ using format::Fixed;
 po::options_description ReplayOptionsDescription() {
   po::options_description o("replay");
   auto add = o.add_options();
-  add("dt", po::value<double>(), "RK4 step [s] (default: the log's samples, at most 0.05 L/U)");
+  add("dt", po::value<double>(),
+      "largest RK4 step of the replay [s]: each sample interval is split into equal steps no "
+      "longer (default 0.05 L/U at the log's initial speed)");
   add("rudder-offset", po::value<double>()->default_value(0, "0"),
       "neutral rudder angle subtracted from the measured rudder [deg] (e.g. a fitted offset)");
   add("no-wind", "do not apply the log's measured wind");
@@ -35,7 +37,7 @@ ReplayOptions ReplayOptionsFrom(const po::variables_map& vm) {
   ReplayOptions o;
   if (vm.count("dt")) {
     o.dt = vm["dt"].as<double>();
-    if (!(o.dt > 0)) throw UsageError("--dt must be positive");
+    if (!(o.dt >= 1e-3)) throw UsageError("--dt must be at least 0.001 s");
   }
   o.rudder_offset = vm["rudder-offset"].as<double>() * kDeg;
   if (std::abs(o.rudder_offset) > 10 * kDeg)
@@ -52,14 +54,22 @@ po::variables_map ParseShipAndLogs(const std::vector<std::string>& args,
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(o).positional(pos).run(), vm);
   po::notify(vm);
-  for (const auto& [name, value] : vm) {
-    const double* d = boost::any_cast<double>(&value.value());
-    if (d && !std::isfinite(*d))
-      throw UsageError("--" + name + " must be a finite number, got " + std::to_string(*d));
-  }
+  RequireFiniteNumbers(vm);
   if (!vm.count("ship")) throw UsageError("missing SHIP (a ship file or bundled ship)");
   if (!vm.count("log")) throw UsageError("missing LOG (one or more measured logs)");
   return vm;
+}
+
+// An output file in `dir`, refused if it is one of the logs read (-o in the logs' own folder).
+std::string OutputPath(const fs::path& dir, const std::string& name,
+                       const std::vector<Comparison>& runs) {
+  const fs::path out = dir / name;
+  std::error_code ec;
+  for (const Comparison& c : runs)
+    if (fs::equivalent(out, c.log_path, ec))
+      throw UsageError("-o " + dir.string() + ": " + name + " would overwrite the log " +
+                       c.log_path);
+  return out.string();
 }
 
 bool WantsHelp(const std::vector<std::string>& args, const po::options_description& o) {
@@ -87,6 +97,19 @@ std::vector<Comparison> CompareAll(const ShipFile& ship, const std::string& ship
   for (const std::string& path : logs) {
     TimeHistory log = ReadTrialLog(path);
     for (const std::string& w : log.warnings) std::cerr << "warning: " << path << ": " << w << "\n";
+    // A log of another scale than the ship (a full-scale run against a model): its speed would
+    // be beyond any displacement ship's at this length.
+    double top = 0;
+    for (const Sample& a : log.samples) top = std::max(top, std::hypot(a.u, a.v));
+    const double L = ship.ship.particulars.L_pp, Fn = top / std::sqrt(9.80665 * L);
+    if (Fn > 0.6) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    ": its highest speed, %.3g m/s, is Fn %.2f at this ship's length of %.4g m: "
+                    "not a log of this ship at this scale",
+                    top, Fn, L);
+      throw std::runtime_error(path + buf);
+    }
     out.push_back(CompareLog(ship.ship, ship.name, ship_path, std::move(log), path, Environment(),
                              options, analysis));
     out.back().id = PortableName(fs::path(path).stem().string());
@@ -113,7 +136,8 @@ int CompareCommand(const std::vector<std::string>& args) {
   add("ship", po::value<std::string>(), "ship file or bundled ship (at the scale of the logs)");
   add("log", po::value<std::vector<std::string>>(), "a measured log (repeat, or list after SHIP)");
   add("output,o", po::value<std::string>(),
-      "folder for each run's figure (RUN.svg) and side-by-side history (RUN.csv), and "
+      "folder for each run's figure (RUN.compare.svg) and side-by-side history "
+      "(RUN.compare.csv), and "
       "compare.json");
   add("json", po::value<std::string>(), "write the comparison as JSON ('-' = standard output)");
   o.add(ReplayOptionsDescription());
@@ -137,11 +161,11 @@ int CompareCommand(const std::vector<std::string>& args) {
     const fs::path dir = vm["output"].as<std::string>();
     fs::create_directories(dir);
     for (const Comparison& c : runs) {
-      out.Add((dir / (c.id + ".svg")).string(), ComparisonSvg(c));
-      out.Add((dir / (c.id + ".csv")).string(), ComparisonCsv(c));
+      out.Add(OutputPath(dir, c.id + ".compare.svg", runs), ComparisonSvg(c));
+      out.Add(OutputPath(dir, c.id + ".compare.csv", runs), ComparisonCsv(c));
     }
-    out.Add((dir / "compare.json").string(), Dump(j));
-    text += "wrote " + dir.string() + "/RUN.svg, RUN.csv and compare.json\n";
+    out.Add(OutputPath(dir, "compare.json", runs), Dump(j));
+    text += "wrote " + dir.string() + "/RUN.compare.svg, RUN.compare.csv and compare.json\n";
   }
   CommitWithSummary(vm, out, j, text);
   return 0;
@@ -160,51 +184,22 @@ int ValidateCommand(const std::vector<std::string>& args) {
   add("case", po::value<std::vector<std::string>>(),
       "another ship and its logs in the same report: SHIP=LOG[,LOG...] (repeat)");
   add("title", po::value<std::string>(), "the report's title");
-  add("uncertainty",
-      "error bars: propagate SHIP's coefficient uncertainty (its uncertainty section, and "
-      "--uncertain) to the predicted indices, linearised");
-  add("uncertain", po::value<std::string>(),
-      "comma-separated coefficients with an assumed relative standard deviation (estimated ones)");
-  add("relative-std", po::value<double>()->default_value(10, "10"),
-      "the assumed relative standard deviation of --uncertain coefficients [%]");
   add("output,o", po::value<std::string>(), "folder of the report (report.html and figures)");
   o.add(ReplayOptionsDescription());
+  o.add(CoefficientUncertaintyOptions());
   o.add(EstimationOptions());
   if (WantsHelp(args, o)) return 0;
   const po::variables_map vm = ParseShipAndLogs(args, o);
   if (!vm.count("output")) throw UsageError("give the report's folder with -o DIR");
   const ReplayOptions options = ReplayOptionsFrom(vm);
   const ShipFile ship = LoadShipFrom(vm, "ship");
+  const std::optional<CoefficientCovariance> cov = CoefficientCovarianceFrom(vm, ship);
   std::vector<Comparison> runs =
       CompareAll(ship, vm["ship"].as<std::string>(), vm["log"].as<std::vector<std::string>>(),
                  options, TypeFrom(vm));
-  if (vm.count("uncertainty") || vm.count("uncertain")) {
-    std::vector<std::string> names;
-    if (vm.count("uncertainty")) {
-      if (!ship.uncertainty)
-        throw UsageError(
-            "--uncertainty: the ship file has no uncertainty section (an identified "
-            "ship file has one; or name estimated coefficients with --uncertain)");
-      names = ship.uncertainty->names;
-    }
-    if (vm.count("uncertain")) {
-      std::string list = vm["uncertain"].as<std::string>();
-      for (std::size_t a = 0; a <= list.size();) {
-        const std::size_t b = std::min(list.find(',', a), list.size());
-        if (b > a) names.push_back(list.substr(a, b - a));
-        a = b + 1;
-      }
-    }
-    const double relative = vm["relative-std"].as<double>() / 100;
-    if (!(relative >= 0 && relative < 1)) throw UsageError("--relative-std must be in [0, 100) %");
-    CoefficientCovariance cov;
-    try {
-      cov = UncertaintyCovariance(ship, names, relative);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--uncertain: ") + e.what());
-    }
-    for (Comparison& c : runs) AddPredictionUncertainty(c, ship.ship, cov);
-  }
+  if (cov)
+    for (Comparison& c : runs) AddPredictionUncertainty(c, ship.ship, *cov);
+
   std::string title = ship.name;
   if (vm.count("case"))
     for (const std::string& c : vm["case"].as<std::vector<std::string>>()) {
@@ -221,8 +216,12 @@ int ValidateCommand(const std::vector<std::string>& args) {
         logs.push_back(rest.substr(a, b - a));
         a = b + 1;
       }
-      for (Comparison& r : CompareAll(other, path, logs, options, TypeFrom(vm)))
+      // Every ship's predictions get the same treatment of their uncertainty.
+      const std::optional<CoefficientCovariance> other_cov = CoefficientCovarianceFrom(vm, other);
+      for (Comparison& r : CompareAll(other, path, logs, options, TypeFrom(vm))) {
+        if (other_cov) AddPredictionUncertainty(r, other.ship, *other_cov);
         runs.push_back(std::move(r));
+      }
       title += ", " + other.name;
     }
   title = vm.count("title") ? vm["title"].as<std::string>() : "Validation: " + title;
@@ -233,28 +232,33 @@ int ValidateCommand(const std::vector<std::string>& args) {
   j["mmgkit"] = MMGKIT_VERSION;
   j["runs"] = nlohmann::json::array();
   for (const Comparison& c : runs) {
-    out.Add((dir / (c.id + ".svg")).string(), ComparisonSvg(c));
-    out.Add((dir / (c.id + ".csv")).string(), ComparisonCsv(c));
+    out.Add(OutputPath(dir, c.id + ".compare.svg", runs), ComparisonSvg(c));
+    out.Add(OutputPath(dir, c.id + ".compare.csv", runs), ComparisonCsv(c));
     j["runs"].push_back(ComparisonJson(c));
     std::cout << ComparisonText(c);
   }
-  const std::vector<std::pair<std::string, std::string>> scatters = {
-      {"tactical_diameter.svg",
-       "tactical diameter and advance, predicted against measured, with "
-       "a +-10 % band"},
-      {"overshoots.svg",
-       "1st and 2nd overshoot angles, predicted against measured, with a +-3 "
-       "deg band"}};
-  out.Add((dir / "tactical_diameter.svg").string(),
-          ScatterSvg(runs, {"tactical_diameter_L", "advance_L"},
-                     "turning: predicted against measured", 0.10, true));
-  out.Add((dir / "overshoots.svg").string(),
-          ScatterSvg(runs, {"overshoot_1_deg", "overshoot_2_deg"},
-                     "zig-zag: predicted against measured", 3, false));
-  out.Add((dir / "validation.json").string(), Dump(j));
-  out.Add((dir / "report.html").string(), ValidationHtml(runs, scatters, title));
+  // The scatter plots that have points (a report of turns alone has no overshoot plot).
+  std::vector<std::pair<std::string, std::string>> scatters;
+  const std::string turning = ScatterSvg(runs, {"tactical_diameter_L", "advance_L"},
+                                         "turning: predicted against measured", 0.10, true);
+  if (!turning.empty()) {
+    out.Add(OutputPath(dir, "tactical_diameter.svg", runs), turning);
+    scatters.push_back({"tactical_diameter.svg",
+                        "tactical diameter and advance, predicted against measured, with a "
+                        "+-10 % band; numbers: the runs of the index table"});
+  }
+  const std::string zigzag = ScatterSvg(runs, {"overshoot_1_deg", "overshoot_2_deg"},
+                                        "zig-zag: predicted against measured", 3, false);
+  if (!zigzag.empty()) {
+    out.Add(OutputPath(dir, "overshoots.svg", runs), zigzag);
+    scatters.push_back({"overshoots.svg",
+                        "1st and 2nd overshoot angles, predicted against measured, with a +-3 "
+                        "deg band; numbers: the runs of the index table"});
+  }
+  out.Add(OutputPath(dir, "validation.json", runs), Dump(j));
+  out.Add(OutputPath(dir, "report.html", runs), ValidationHtml(runs, scatters, title));
   out.Commit();
-  std::cout << "wrote " << (dir / "report.html").string() << " (open it in a browser)\n";
+  std::cout << "wrote " << OutputPath(dir, "report.html", runs) << " (open it in a browser)\n";
   return 0;
 }
 

@@ -21,6 +21,7 @@
 #include "manoeuvre_commands.h"
 #include "mmgkit/app/output.h"
 #include "mmgkit/app/report.h"
+#include "mmgkit/app/validation.h"
 #include "mmgkit/database/input_error.h"
 #include "mmgkit/database/ship_file.h"
 #include "mmgkit/database/trial_log.h"
@@ -72,63 +73,58 @@ const char* const kUsage =
     "with large windage).\n"
     "'mmgkit COMMAND --help' lists the options of a command; 'mmgkit --version' the version.\n";
 
-std::vector<std::string> SplitNames(const std::string& list);
-
 po::options_description UncertaintyOptionsDescription() {
-  po::options_description o("uncertainty of the indices (docs/uncertainty.md)");
-  auto add = o.add_options();
-  add("uncertainty",
-      "propagate the ship file's coefficient uncertainty (its uncertainty section) to the indices");
-  add("uncertain", po::value<std::string>(),
-      "comma-separated coefficients with an assumed relative standard deviation (estimated "
-      "ones), beside the file's section");
-  add("relative-std", po::value<double>()->default_value(10, "10"),
-      "the assumed relative standard deviation of --uncertain coefficients [%]");
-  add("samples", po::value<int>()->default_value(0, "0"),
-      "also sample the coefficients this many times (0: linearised only)");
+  po::options_description o = CoefficientUncertaintyOptions();
+  o.add_options()("samples", po::value<int>()->default_value(0, "0"),
+                  "also sample the coefficients this many times (0: linearised only)");
   return o;
 }
 
-// The indices' standard deviations, linearised (and sampled with --samples), as a table.
-void PrintUncertainty(const po::variables_map& vm, const Setup& s, const UncertainManoeuvre& m) {
-  if (!vm.count("uncertainty") && !vm.count("uncertain")) return;
+// What --uncertainty asks for, checked before anything is simulated.
+struct UncertaintyRequest {
+  CoefficientCovariance coefficients;
+  UncertaintyOptions options;
+  double relative = 0;
+};
+
+std::optional<UncertaintyRequest> PrepareUncertainty(const po::variables_map& vm, const Setup& s) {
+  std::optional<CoefficientCovariance> cov = CoefficientCovarianceFrom(vm, s.file);
+  if (!cov) return std::nullopt;
   if (vm.count("json") && vm["json"].as<std::string>() == "-")
     throw UsageError("the uncertainty is printed as a table: write the JSON to a file (--json F)");
   if (!s.environment.wind.calm() || !s.environment.waves.calm())
     throw UsageError("--uncertainty is for calm water (no --wind or --wave-height)");
-  std::vector<std::string> names;
-  if (vm.count("uncertainty")) {
-    if (!s.file.uncertainty)
-      throw UsageError(
-          "--uncertainty: the ship file has no uncertainty section (an identified "
-          "ship file has one; or name estimated coefficients with --uncertain)");
-    names = s.file.uncertainty->names;
-  }
-  if (vm.count("uncertain"))
-    for (const std::string& n : SplitNames(vm["uncertain"].as<std::string>()))
-      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-  const double relative = vm["relative-std"].as<double>() / 100;
-  if (!(relative >= 0 && relative < 1)) throw UsageError("--relative-std must be in [0, 100) %");
-  CoefficientCovariance cov;
-  try {
-    cov = UncertaintyCovariance(s.file, names, relative);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--uncertain: ") + e.what());
-  }
-  UncertaintyOptions o;
+  UncertaintyRequest r;
+  r.coefficients = std::move(*cov);
+  r.relative = vm["relative-std"].as<double>() / 100;
+  UncertaintyOptions& o = r.options;
   o.speed = s.approach.speed;
-  if (vm.count("rps") || vm.count("rpm")) o.revolutions = s.approach.n;
+  // The run's own revolutions when they were given or are the ship file's (the nominal then
+  // equals the run printed above); at a self-propulsion point each draw solves its own.
+  if (s.context.n_source != "self-propulsion") o.revolutions = s.approach.n;
   o.environment = s.environment;
   o.dt = s.integration.dt;
   o.samples = vm["samples"].as<int>();
   if (o.samples < 0) throw UsageError("--samples must be >= 0");
-  const UncertaintyResult r = PredictionUncertainty(s.file.ship, cov, m, o);
+  return r;
+}
+
+// The indices' standard deviations, linearised (and sampled with --samples), as a table.
+void PrintUncertainty(const std::optional<UncertaintyRequest>& request, const Setup& s,
+                      const UncertainManoeuvre& m) {
+  if (!request) return;
+  const UncertaintyRequest& q = *request;
+  const UncertaintyOptions& o = q.options;
+  const UncertaintyResult r = PredictionUncertainty(s.file.ship, q.coefficients, m, o);
   const double L = s.context.L;
   std::printf(
-      "uncertainty of the indices from %zu coefficients (%zu with an assumed %.3g %% "
-      "relative standard deviation):\n",
-      cov.names.size(), cov.assumed.size(), relative * 100);
-  std::printf("  %-24s %12s %12s %20s\n", "index", "nominal", "sd (linear)",
+      "uncertainty of the indices (+-1 standard deviation) from %zu coefficient%s (%zu with an "
+      "assumed %.3g %% relative standard deviation), %s:\n",
+      q.coefficients.names.size(), q.coefficients.names.size() == 1 ? "" : "s",
+      q.coefficients.assumed.size(), q.relative * 100,
+      o.revolutions ? "revolutions held at the run's for every draw"
+                    : "each draw at its own self-propulsion point");
+  std::printf("  %-26s %11s %12s %22s\n", "index", "nominal", "sd (linear)",
               o.samples ? "sampled mean +- sd" : "");
   for (const IndexUncertainty& i : r.indices) {
     const double k = i.unit == "m" ? 1 / L : i.unit == "rad" ? 1 / kDeg : 1;
@@ -139,9 +135,11 @@ void PrintUncertainty(const po::variables_map& vm, const Setup& s, const Uncerta
       std::snprintf(b, sizeof b, "%.4g", *v * k);
       return std::string(b);
     };
+    std::string name = i.name;
+    std::replace(name.begin(), name.end(), '_', ' ');
     std::string sampled;
     if (o.samples) sampled = f(i.mean) + " +- " + f(i.std);
-    std::printf("  %-24s %12s %12s %20s  %s%s\n", (i.name + " [" + unit + "]").c_str(),
+    std::printf("  %-26s %11s %12s %22s  %s%s\n", (name + " [" + unit + "]").c_str(),
                 f(i.nominal).c_str(), f(i.linear_std).c_str(), sampled.c_str(),
                 i.linear_note.c_str(),
                 i.missing ? (" (" + std::to_string(i.missing) + " draws without it)").c_str() : "");
@@ -149,6 +147,19 @@ void PrintUncertainty(const po::variables_map& vm, const Setup& s, const Uncerta
   if (o.samples)
     std::printf("  %d draws simulated, %d rejected outside a physical bound, %d failed\n",
                 r.simulated, r.rejected, r.failed);
+  // A coefficient no index moves with: most likely one this ship's model does not use (a
+  // standard hull term of a cross-flow ship, say).
+  for (std::size_t j = 0; j < q.coefficients.names.size(); ++j) {
+    bool moves = false, known = false;
+    for (const IndexUncertainty& i : r.indices)
+      if (j < i.gradient.size()) {
+        known = true;
+        moves |= i.gradient[j] != 0;
+      }
+    if (known && !moves)
+      std::printf("  warning: %s changes no index: this ship's model does not use it\n",
+                  q.coefficients.names[j].c_str());
+  }
   for (const std::string& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
 }
 
@@ -170,6 +181,7 @@ int Turn(const std::vector<std::string>& args) {
   if (!parsed) return 0;
   const po::variables_map& vm = *parsed;
   Setup s = Prepare(vm);
+  const std::optional<UncertaintyRequest> uncertainty = PrepareUncertainty(vm, s);
   TurningCircle turn;
   turn.rudder = RudderOrder(vm, "rudder", "--side", s.context.max_rudder);
   turn.side = Side(vm["side"].as<std::string>(), "side");
@@ -183,7 +195,7 @@ int Turn(const std::vector<std::string>& args) {
   WriteRunOutputs(
       vm, AnalyzeRun("turn", title, th, false, 0, s.context.L, s.context.max_rudder, s.context.imo),
       s.context.L, &s.context);
-  PrintUncertainty(vm, s, TurnManoeuvre(turn));
+  PrintUncertainty(uncertainty, s, TurnManoeuvre(turn));
   return 0;
 }
 
@@ -203,6 +215,7 @@ int ZigZagCommand(const std::vector<std::string>& args) {
   if (!parsed) return 0;
   const po::variables_map& vm = *parsed;
   Setup s = Prepare(vm);
+  const std::optional<UncertaintyRequest> uncertainty = PrepareUncertainty(vm, s);
   ZigZag z;
   z.rudder = RudderOrder(vm, "rudder", "--first", s.context.max_rudder);
   z.check = vm.count("check") ? vm["check"].as<double>() * kDeg : z.rudder;
@@ -218,7 +231,7 @@ int ZigZagCommand(const std::vector<std::string>& args) {
                   AnalyzeRun("zigzag", title, th, true, z.check, s.context.L, s.context.max_rudder,
                              s.context.imo),
                   s.context.L, &s.context);
-  PrintUncertainty(vm, s, ZigZagManoeuvre(z));
+  PrintUncertainty(uncertainty, s, ZigZagManoeuvre(z));
   return 0;
 }
 
@@ -297,10 +310,22 @@ int Analyze(const std::vector<std::string>& args) {
                              ": the rudder reverses in this log: a zig-zag, not a turn (analyse it "
                              "with --type zigzag or auto)");
   const double check = vm.count("check") ? vm["check"].as<double>() * kDeg : 0;
-  const Run run =
-      AnalyzeRun(fs::path(path).stem().string(),
-                 fs::path(path).filename().string() + (zigzag ? " (zig-zag)" : " (turn)"),
-                 std::move(th), zigzag, check, L, 35 * kDeg, MeasuredRunConditions());
+  // Random orders or a berthing are no turn or zig-zag: their indices would mean nothing.
+  const double share = StandardManoeuvreShare(th, zigzag);
+  std::string caveat;
+  if (share < (zigzag ? 0.6 : 0.8)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "not a standard %s: the rudder is at the order's angle only %.0f %% of the time "
+                  "after the execute; its indices are not those of the standard manoeuvre",
+                  zigzag ? "zig-zag" : "turn", 100 * share);
+    caveat = buf;
+    std::cerr << "warning: " << path << ": " << caveat << "\n";
+  }
+  Run run = AnalyzeRun(fs::path(path).stem().string(),
+                       fs::path(path).filename().string() + (zigzag ? " (zig-zag)" : " (turn)"),
+                       std::move(th), zigzag, check, L, 35 * kDeg, MeasuredRunConditions());
+  if (!caveat.empty()) run.notes.push_back(caveat);
   WriteRunOutputs(vm, run, L, nullptr);
   return 0;
 }
@@ -615,6 +640,23 @@ int IdentifyTrials(const std::vector<std::string>& args) {
   }
   std::vector<TimeHistory> logs;
   const std::vector<std::string> paths = vm["log"].as<std::vector<std::string>>();
+  // What the fit's outputs need, checked before the fit: the held-out logs read, not training
+  // logs, and the output's folder there.
+  if (vm.count("validate"))
+    for (const std::string& v : vm["validate"].as<std::vector<std::string>>()) {
+      ReadTrialLog(v);
+      std::error_code ec;
+      for (const std::string& p : paths)
+        if (fs::equivalent(v, p, ec))
+          throw UsageError("--validate " + v +
+                           " is also a --log: a held-out log must not be fitted");
+    }
+  if (vm.count("output")) {
+    const fs::path parent = fs::absolute(vm["output"].as<std::string>()).parent_path();
+    if (!fs::is_directory(parent))
+      throw UsageError("-o " + vm["output"].as<std::string>() + ": the folder " + parent.string() +
+                       " does not exist");
+  }
   for (const std::string& path : paths) {
     logs.push_back(ReadTrialLog(path));
     for (const std::string& w : logs.back().warnings)
@@ -650,9 +692,13 @@ int IdentifyTrials(const std::vector<std::string>& args) {
         "note: the rudder offsets belong to these logs and are not in the fitted ship file; its "
         "predictions assume a symmetric ship (--asymmetry fits the propeller's yaw moment "
         "instead)\n");
-  if (vm.count("validate"))
+  if (vm.count("validate")) {
+    if (!fit.usable())
+      std::cout << "(the fit is not a result: " << fit.Status()
+                << "; the held-out figures show what it would predict)\n";
     std::cout << HeldOutTable(ship.ship, ApplyFit(ship.ship, fit), ship.name,
                               vm["validate"].as<std::vector<std::string>>());
+  }
   std::fflush(stdout);
   RequireUsable(fit, vm);
   if (vm.count("output")) {

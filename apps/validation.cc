@@ -60,8 +60,8 @@ void AddTurning(const TimeHistory& h, double L, Side side, std::vector<IndexPair
        side, out);
 }
 
-void AddZigZag(const TimeHistory& h, Side side, std::vector<IndexPair>& out) {
-  const ZigZagIndices z = AnalyzeZigZag(h);
+void AddZigZag(const TimeHistory& h, Side side, double check, std::vector<IndexPair>& out) {
+  const ZigZagIndices z = AnalyzeZigZag(h, check);
   std::vector<Row> rows;
   // As many overshoots as the measured run has (the prediction is compared with those).
   const std::size_t count =
@@ -110,6 +110,34 @@ std::string Compose(const std::vector<std::string>& panels, int columns, int w, 
   return os.str();
 }
 
+// The rudder's plateaus: runs of samples within 2 deg of the run's first angle.
+struct Plateau {
+  std::size_t first = 0, last = 0;
+  double angle = 0, duration = 0;
+};
+std::vector<Plateau> Plateaus(const std::vector<Sample>& s) {
+  std::vector<Plateau> out;
+  for (std::size_t i = 0; i < s.size();) {
+    std::size_t j = i;
+    double sum = 0;
+    while (j < s.size() && std::abs(s[j].delta - s[i].delta) <= 2 * kDegree) sum += s[j++].delta;
+    out.push_back({i, j - 1, sum / (j - i), s[j - 1].t - s[i].t});
+    i = j;
+  }
+  return out;
+}
+
+// The order's angle: the one the rudder is held at longest (at least 3 deg), signed; 0 if none.
+double OrderAngle(const std::vector<Sample>& s) {
+  double angle = 0, longest = -1;
+  for (const Plateau& q : Plateaus(s))
+    if (std::abs(q.angle) >= 3 * kDegree && q.duration > longest) {
+      longest = q.duration;
+      angle = q.angle;
+    }
+  return angle;
+}
+
 // The manoeuvre the log records, steered by the model itself from the measured execute: the
 // speed, revolutions and heading there, the first rudder angle and side, a zig-zag's check
 // angle and as many reversals as the log has; revolutions held (as the log's shaft, mostly).
@@ -131,19 +159,20 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
     a.speed = e.speed;
     a.n = at->n;
     a.heading = e.heading;
-    Integration step;
-    step.dt = DefaultTimeStep(model, e.speed);
+    // Step and divergence limit from the log's highest speed: a model executing from rest (the
+    // pond's zig-zags start at 0.01 m/s) would otherwise step by 0.2 L/U = 60 s.
     double top = e.speed;
     for (const Sample& p : s) top = std::max(top, std::hypot(p.u, p.v));
-    step.speed_limit = 5 * top;  // the log's speeds, not only the execute's (a model from rest)
+    Integration step;
+    step.dt = DefaultTimeStep(model, top);
+    step.speed_limit = 5 * top;
     const double rest = s.back().t - e.time;
-    // The order's angle: the largest the log reaches (on the first side for a turn). A helmsman
-    // may reach it in steps, whose first plateau is the execute's.
-    double rudder = 0;
-    for (const Sample& p : s)
-      rudder = std::max(rudder, zigzag ? std::abs(p.delta) : e.side * p.delta);
+    // The order's angle: the one held longest (a helmsman may reach it in steps, whose first
+    // plateau is the execute's).
+    const double rudder = std::abs(OrderAngle(s));
     if (zigzag) {
       const ZigZagIndices z = AnalyzeZigZag(log);
+      c.check = z.check;
       ZigZag order;
       order.rudder = rudder;
       order.check = z.check;
@@ -163,6 +192,7 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
     }
     c.own_speed = a.speed;
     c.own_revolutions = a.n;
+    c.own_dt = step.dt;
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "the model's own manoeuvre: %.1f deg rudder to %s first, from %.3g m/s at %.4g "
@@ -183,26 +213,51 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
   return out;
 }
 
-// Where the manoeuvre of a log begins: at the first order of at least 0.8 of the log's largest
-// rudder angle (a helmsman's corrections in the pond reach 22 deg before a 35 deg turn), back to
-// where the rudder began to move that way from amidships, its own side or a small neutral angle
-// on the other (a ramp, flat parts included).
-// Rudder moved before it (a helmsman's small corrections while a free-running model gathers
-// way) is the approach. Returns the index of the first sample to keep (0: the log starts with
-// the manoeuvre).
+// Where the manoeuvre of a log begins. The order is the angle the rudder is held at longest (at
+// least 3 deg); the manoeuvre's first order is the first plateau at that angle, or for a zig-zag
+// (plateaus at + and - that angle, alternating) the first at either; it begins where the rudder
+// began to move to it from amidships, its own side or a small neutral angle on the other (a ramp,
+// flat parts included). Rudder moved before (a helmsman's corrections, up to 30 deg in the pond,
+// while a free-running model gathers way) is the approach. Returns the first sample to keep (0:
+// the log starts with the manoeuvre).
 std::size_t ManoeuvreStart(const std::vector<Sample>& s) {
-  double largest = 0;
-  for (const Sample& a : s) largest = std::max(largest, std::abs(a.delta));
-  std::size_t big = 0;
-  while (big < s.size() && std::abs(s[big].delta) < 0.8 * largest) ++big;
-  if (big >= s.size()) return 0;
+  const std::vector<Plateau> p = Plateaus(s);
+  const Plateau* held = nullptr;
+  for (const Plateau& q : p)
+    if (std::abs(q.angle) >= 3 * kDegree && (!held || q.duration > held->duration)) held = &q;
+  if (!held) return 0;
+  const double order = std::abs(held->angle);
+  const auto at_order = [&](const Plateau& q) {
+    return std::abs(std::abs(q.angle) - order) <= 2 * kDegree;
+  };
+  // A zig-zag: plateaus at the order's angle that change side at least twice.
+  int changes = 0;
+  const Plateau* previous = nullptr;
+  const Plateau* first = nullptr;
+  for (const Plateau& q : p) {
+    if (!at_order(q)) continue;
+    if (!first) first = &q;
+    if (previous && (previous->angle > 0) != (q.angle > 0)) ++changes;
+    previous = &q;
+  }
+  std::size_t big = held->first;
+  if (changes >= 2) {
+    big = first->first;
+  } else {
+    for (const Plateau& q : p)
+      if (std::abs(q.angle - held->angle) <= 2 * kDegree) {
+        big = q.first;
+        break;
+      }
+  }
   const double way = s[big].delta > 0 ? 1 : -1;
   std::size_t start = big;
   while (start > 0 && way * (s[start].delta - s[start - 1].delta) >= 0 &&
-         (way * s[start - 1].delta >= 0 || std::abs(s[start - 1].delta) <= 0.1 * largest))
+         (way * s[start - 1].delta >= 0 || std::abs(s[start - 1].delta) <= 0.1 * order))
     --start;
-  // A step within one sample from the other side: keep the sample before it, for the neutral.
-  if (start > 0 && std::abs(s[start].delta) > 0.1 * largest) --start;
+  // A step onto the order within one sample: keep the sample before it (on the other side),
+  // so that the execute has a rudder to move from.
+  if (start > 0 && way * s[start].delta > 0.5 * order) --start;
   // Keep it only if the rudder moved before (else the log's own start is the approach).
   for (std::size_t i = 0; i < start; ++i)
     if (std::abs(s[i].delta - s.front().delta) > 0.5 * kDegree) return start;
@@ -214,8 +269,7 @@ std::size_t ManoeuvreStart(const std::vector<Sample>& s) {
 double StandardManoeuvreShare(const TimeHistory& log, bool zigzag) {
   const Execute e = FindExecute(log);
   const std::vector<Sample>& s = log.samples;
-  double order = 0;
-  for (const Sample& a : s) order = std::max(order, zigzag ? std::abs(a.delta) : e.side * a.delta);
+  const double order = std::abs(OrderAngle(s));
   const auto off = [&](const Sample& a) {
     return zigzag ? std::abs(std::abs(a.delta) - order) : std::abs(a.delta - e.side * order);
   };
@@ -230,6 +284,9 @@ double StandardManoeuvreShare(const TimeHistory& log, bool zigzag) {
     total += dt;
     if (off(s[i]) <= 2 * kDegree) at += dt;
   }
+  // A manoeuvre is most of the log after its execute: a single plateau among many random orders
+  // is not one (MARIN's turns with their pull-outs: 0.77 of the time after the execute).
+  if (end - e.time < 0.5 * (s.back().t - e.time)) return 0;
   return total > 0 ? at / total : 0;
 }
 
@@ -247,8 +304,8 @@ Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
   if (start > 0) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
-                  "compared from t = %.1f s, where the rudder began to move to the first order of "
-                  "at least 0.8 of the largest angle; the %.0f s before (the approach, with "
+                  "compared from t = %.1f s, where the rudder began to move to the manoeuvre's "
+                  "first order (the angle held longest); the %.0f s before (the approach, with "
                   "rudder corrections) are left out",
                   log.samples[start].t, log.samples[start].t - log.samples.front().t);
     c.notes.push_back(buf);
@@ -305,8 +362,9 @@ Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
                                        {Side::kReplayed, &c.replay.simulated, "replay"}}) {
     if (h->samples.empty()) continue;
     try {
+      // Every analysis at the measured run's check angle (the measured one first sets it).
       if (c.zigzag)
-        AddZigZag(*h, side, c.indices);
+        AddZigZag(*h, side, c.check.value_or(0), c.indices);
       else
         AddTurning(*h, c.L, side, c.indices);
     } catch (const std::exception& e) {
@@ -541,37 +599,49 @@ std::string ScatterSvg(const std::vector<Comparison>& runs, const std::vector<st
   Plot plot;
   plot.title = title;
   plot.legend_below = true;
-  // Points labelled by what tells the runs apart: their names without the common prefix.
-  std::string prefix = runs.empty() ? "" : runs.front().id;
-  for (const Comparison& c : runs)
-    prefix.resize(std::mismatch(prefix.begin(), prefix.end(), c.id.begin(), c.id.end()).first -
-                  prefix.begin());
-  if (runs.size() < 2) prefix.clear();
   double lo = 1e300, hi = -1e300;
   std::string unit;
-  int k = 0;
+  int k = 0, points = 0;
+  // First the extent, for the size of the crosses.
+  for (const Comparison& c : runs)
+    for (const IndexPair& i : c.indices)
+      if (std::find(keys.begin(), keys.end(), i.key) != keys.end() && i.measured && i.predicted) {
+        lo = std::min({lo, *i.measured, *i.predicted - i.predicted_sd.value_or(0)});
+        hi = std::max({hi, *i.measured, *i.predicted + i.predicted_sd.value_or(0)});
+        ++points;
+      }
+  if (points == 0) return "";
+  const double arm = 0.012 * std::max(hi - lo, 1e-9);
   for (const std::string& key : keys) {
-    const std::string color = k == 0 ? "#1f77b4" : k == 1 ? "#ff7f0e" : "#2ca02c";
-    for (const Comparison& c : runs)
+    // One colour and one legend entry per index: a cross per run (one series, broken by NaN),
+    // its error bar of +-1 sd, and the run's number (the report's # column) beside it.
+    Series crosses;
+    crosses.color = k == 0 ? "#1f77b4" : k == 1 ? "#ff7f0e" : "#2ca02c";
+    const double nan = std::nan("");
+    int number = 0;
+    for (const Comparison& c : runs) {
+      ++number;
       for (const IndexPair& i : c.indices) {
         if (i.key != key || !i.measured || !i.predicted) continue;
         unit = i.unit;
-        // A labelled point per run, and the error bar of +-1 sd.
+        crosses.label = i.name + (i.predicted_sd ? " (+-1 sd bars)" : "");
         const double x = *i.measured, y = *i.predicted;
-        lo = std::min({lo, x, y});
-        hi = std::max({hi, x, y});
-        Series bar;
-        bar.color = color;
+        crosses.x.insert(crosses.x.end(), {x - arm, x + arm, nan, x, x, nan});
+        crosses.y.insert(crosses.y.end(), {y, y, nan, y - arm, y + arm, nan});
         if (i.predicted_sd) {
-          bar.x = {x, x};
-          bar.y = {y - *i.predicted_sd, y + *i.predicted_sd};
-          plot.series.push_back(bar);
-          lo = std::min(lo, y - *i.predicted_sd);
-          hi = std::max(hi, y + *i.predicted_sd);
+          crosses.x.insert(crosses.x.end(), {x - 0.4 * arm, x + 0.4 * arm, nan, x, x, nan,
+                                             x - 0.4 * arm, x + 0.4 * arm, nan});
+          const double a = y - *i.predicted_sd, b = y + *i.predicted_sd;
+          crosses.y.insert(crosses.y.end(), {a, a, nan, a, b, nan, b, b, nan});
         }
-        const std::string tag = c.id.substr(prefix.size());
-        plot.markers.push_back({x, y, keys.size() > 1 ? tag + " (" + i.name + ")" : tag, 0});
+        Marker m;
+        m.x = x;
+        m.y = y;
+        m.label = std::to_string(number);
+        plot.markers.push_back(m);
       }
+    }
+    if (!crosses.x.empty()) plot.series.push_back(std::move(crosses));
     ++k;
   }
   if (!(hi >= lo)) {
@@ -624,32 +694,46 @@ std::string ValidationHtml(const std::vector<Comparison>& runs,
         "check angle), as a prediction for a new ship is made; the scatter plots show it. "
         "Lengths in ship lengths L, angles in degrees. Differences are predicted minus "
         "measured.</p>\n";
-  os << "<h2>Indices</h2>\n<table><tr><th>run</th><th>ship</th><th>index</th><th>measured</th>"
+  os << "<h2>Indices</h2>\n<table><tr><th>#</th><th>run</th><th>ship</th><th>index</"
+        "th><th>measured</th>"
         "<th>predicted</th><th>difference</th><th>replayed</th></tr>\n";
-  for (const Comparison& c : runs)
+  for (std::size_t n = 0; n < runs.size(); ++n) {
+    const Comparison& c = runs[n];
+    if (c.indices.empty())
+      os << "<tr><td>" << n + 1 << "</td><td>" << EscapeXml(c.id) << "</td><td>"
+         << EscapeXml(c.ship) << "</td><td colspan=\"5\">no indices: see the notes</td></tr>\n";
     for (const IndexPair& i : c.indices) {
       const int dec = i.unit == "L" ? 2 : i.unit == "" ? 3 : 1;
       std::string pred = Fixed(i.predicted, 1, dec);
       if (i.predicted_sd) pred += " &plusmn; " + Fixed(i.predicted_sd, 1, dec);
-      os << "<tr><td>" << EscapeXml(c.id) << "</td><td>" << EscapeXml(c.ship) << "</td><td>"
+      os << "<tr><td>" << n + 1 << "</td><td>" << EscapeXml(c.id) << "</td><td>"
+         << EscapeXml(c.ship) << "</td><td>"
          << EscapeXml(i.name + (i.unit.empty() ? "" : " [" + i.unit + "]")) << "</td><td>"
          << Fixed(i.measured, 1, dec) << "</td><td>" << pred << "</td><td>"
          << Fixed(i.difference(), 1, dec) << "</td><td>" << Fixed(i.replayed, 1, dec)
          << "</td></tr>\n";
     }
-  os << "</table>\n<h2>Time-series errors</h2>\n<table><tr><th>run</th><th>ship</th>"
+  }
+  os << "</table>\n<p>&plusmn;: one standard deviation of the prediction, linearised through "
+        "the model from the coefficients' covariance (the ship file's uncertainty section and "
+        "any --uncertain coefficients at their stated relative standard deviation; "
+        "docs/uncertainty.md).</p>\n<h2>Time-series errors</h2>\n<table><tr><th>#</th><th>run</th>"
+        "<th>ship</th>"
         "<th>compared [s]</th><th>heading RMS [deg]</th><th>heading max [deg]</th><th>r RMS "
         "[deg/s]</th><th>U RMS [m/s]</th><th>drift RMS [deg]</th><th>position at 1 / 2 / 5 L "
         "[L]</th></tr>\n";
-  for (const Comparison& c : runs) {
+  for (std::size_t n = 0; n < runs.size(); ++n) {
+    const Comparison& c = runs[n];
     const ReplayErrors& e = c.errors;
     std::string at;
     for (int k = 0; k < 3; ++k)
       at += (k ? " / " : "") +
             (std::isfinite(e.position_at_L[k]) ? Fixed(e.position_at_L[k], 1 / c.L, 2) : "-");
-    os << "<tr><td>" << EscapeXml(c.id) << "</td><td>" << EscapeXml(c.ship) << "</td><td>"
-       << Fixed(e.duration, 1, 0) << "</td><td>" << Fixed(e.rms_heading, 1 / kDegree, 2)
-       << "</td><td>" << Fixed(e.max_heading, 1 / kDegree, 2) << "</td><td>"
+    os << "<tr><td>" << n + 1 << "</td><td>" << EscapeXml(c.id)
+       << (c.replay.complete ? "" : " (replay diverged)") << "</td><td>" << EscapeXml(c.ship)
+       << "</td><td>" << Fixed(e.duration, 1, 0) << "</td><td>"
+       << Fixed(e.rms_heading, 1 / kDegree, 2) << "</td><td>"
+       << Fixed(e.max_heading, 1 / kDegree, 2) << "</td><td>"
        << Fixed(e.rms_yaw_rate, 1 / kDegree, 3) << "</td><td>" << Fixed(e.rms_speed, 1, 3)
        << "</td><td>"
        << (std::isfinite(e.rms_drift) ? Fixed(e.rms_drift, 1 / kDegree, 2) : std::string("-"))
@@ -667,7 +751,7 @@ std::string ValidationHtml(const std::vector<Comparison>& runs,
   }
   os << "<h2>Runs</h2>\n";
   for (const Comparison& c : runs)
-    os << "<figure><img src=\"" << EscapeXml(c.id) << ".svg\" alt=\"" << EscapeXml(c.id)
+    os << "<figure><img src=\"" << EscapeXml(c.id) << ".compare.svg\" alt=\"" << EscapeXml(c.id)
        << "\"><figcaption>" << EscapeXml(c.ship + " against " + c.log_path)
        << ": measured (black), the model's own manoeuvre (blue, dashed) and the replay of the "
           "measured inputs (red, dashed)</figcaption></figure>\n";

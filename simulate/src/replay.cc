@@ -33,20 +33,10 @@ class InputTrack {
   const std::vector<Sample>& s_;
 };
 
+// The rudder of a replay is the measured one, not a state.
 Sample Record(double t, const State<double>& x, double delta, double n) {
-  Sample s;
-  s.t = t;
-  s.x = x[kX];
-  s.y = x[kY];
-  s.psi = x[kPsi];
-  s.u = x[kU];
-  s.v = x[kV];
-  s.r = x[kR];
-  s.phi = x[kPhi];
-  s.p = x[kP];
+  Sample s = SampleOf(t, x, n);
   s.delta = s.rudder_command = delta;
-  s.n = n;
-  s.track = x[kTrack];
   return s;
 }
 
@@ -142,10 +132,11 @@ ReplayErrors CompareHistories(const TimeHistory& measured, const TimeHistory& si
   for (std::size_t i = 0; i < n; ++i) mean_speed += std::hypot(m[i].u, m[i].v) / n;
   double heading = 0, yaw = 0, speed = 0, drift = 0, position = 0;
   int drift_count = 0;
-  double run = 0;  // measured distance run from the start [m]
-  int next = 0;    // next entry of kPositionCheckLengths
+  int next = 0;  // next entry of kPositionCheckLengths
   for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) run += std::hypot(m[i].x - m[i - 1].x, m[i].y - m[i - 1].y);
+    // Distance run from the start: the log's track (integrated from its speed by the readers),
+    // not chords of its positions, which GNSS noise and held fixes lengthen by 2-9 %.
+    const double run = m[i].track - m[0].track;
     const double dpsi = p[i].psi - m[i].psi;
     heading += dpsi * dpsi;
     e.max_heading = std::max(e.max_heading, std::abs(dpsi));

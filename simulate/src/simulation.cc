@@ -713,20 +713,8 @@ std::string NotFinished(const char* name, const Orders& orders, const State<doub
 
 void Record(TimeHistory& th, double t, const State<double>& x, const Controls& c,
             const MmgModel<double>& model, bool event) {
-  Sample s;
-  s.t = t;
-  s.x = x[kX];
-  s.y = x[kY];
-  s.psi = x[kPsi];
-  s.u = x[kU];
-  s.v = x[kV];
-  s.r = x[kR];
-  s.phi = x[kPhi];
-  s.p = x[kP];
-  s.delta = x[kDelta];
+  Sample s = SampleOf(t, x, model.Revolutions(x, c));
   s.rudder_command = c.rudder_command;
-  s.n = model.Revolutions(x, c);
-  s.track = x[kTrack];
   s.event = event;
   th.samples.push_back(s);
 }

@@ -642,6 +642,31 @@ TEST(Cli, CompareASimulatedLogWithItsOwnModel) {
   EXPECT_LT(j["errors"]["rms_heading_deg"].get<double>(), 0.01);
 }
 
+// -o in the logs' own folder: the outputs are named RUN.compare.*, and a name that would be a log
+// read is refused before anything is written.
+TEST(Cli, CompareNeverOverwritesALog) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "compare_in_place";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path log = dir / "turn.csv";
+  ASSERT_EQ(RunMmgkit("turn kvlcc2 --dt 2 --csv " + log.string()).status, 0);
+  const auto size = fs::file_size(log);
+  ASSERT_EQ(RunMmgkit("compare kvlcc2 " + log.string() + " -o " + dir.string()).status, 0);
+  EXPECT_EQ(fs::file_size(log), size);
+  ASSERT_TRUE(fs::exists(dir / "turn.compare.csv"));
+  const auto written = fs::file_size(dir / "turn.compare.csv");
+  // a.csv's output would be the second log, a.compare.csv.
+  fs::copy_file(log, dir / "a.csv");
+  fs::copy_file(log, dir / "a.compare.csv");
+  const auto log_size = fs::file_size(dir / "a.compare.csv");
+  const Result r = RunMmgkit("compare kvlcc2 " + (dir / "a.csv").string() + " " +
+                             (dir / "a.compare.csv").string() + " -o " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("would overwrite the log"), std::string::npos) << r.out;
+  EXPECT_EQ(fs::file_size(dir / "turn.compare.csv"), written);
+  EXPECT_EQ(fs::file_size(dir / "a.compare.csv"), log_size);
+}
+
 // `validate` writes the report with every run's figure and both scatter plots; a bad --case
 // is a usage error and writes nothing.
 TEST(Cli, ValidateWritesTheReport) {
@@ -653,12 +678,13 @@ TEST(Cli, ValidateWritesTheReport) {
       RunMmgkit("validate kvlcc2 " + D + "tc_35_m.dat " + D + "zz_10_m.dat -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* f :
-       {"report.html", "tactical_diameter.svg", "overshoots.svg", "MARIN_FREE_KVLCC2_tc_35_m.svg",
-        "MARIN_FREE_KVLCC2_zz_10_m.svg", "MARIN_FREE_KVLCC2_zz_10_m.csv", "validation.json"})
+       {"report.html", "tactical_diameter.svg", "overshoots.svg",
+        "MARIN_FREE_KVLCC2_tc_35_m.compare.svg", "MARIN_FREE_KVLCC2_zz_10_m.compare.svg",
+        "MARIN_FREE_KVLCC2_zz_10_m.compare.csv", "validation.json"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   std::ifstream in(dir / "report.html");
   const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(html.find("src=\"MARIN_FREE_KVLCC2_zz_10_m.svg\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"MARIN_FREE_KVLCC2_zz_10_m.compare.svg\""), std::string::npos);
   EXPECT_NE(html.find("1st overshoot"), std::string::npos);
   const fs::path bad = fs::path(::testing::TempDir()) / "validation_bad";
   fs::remove_all(bad);
@@ -689,7 +715,7 @@ TEST(Cli, IdentifyTrialsValidatesAndCarriesTheUncertainty) {
   EXPECT_NE(file.find("uncertainty:"), std::string::npos);
   const Result u = RunMmgkit("zigzag " + out.string() + " --uncertainty --samples 300");
   ASSERT_EQ(u.status, 0) << u.out;
-  const std::size_t at = u.out.find("first_overshoot [deg]");
+  const std::size_t at = u.out.find("first overshoot [deg]");
   ASSERT_NE(at, std::string::npos) << u.out;
   std::istringstream row(u.out.substr(at + 21));
   double nominal = 0, linear = 0, mean = 0, sampled = 0;

@@ -14,18 +14,26 @@ namespace {
 
 constexpr double kDeg = kPi / 180;
 
-// A free-running-model log: 100 s of straight running with a helmsman's +-5 deg corrections,
-// then 35 deg to starboard at the gear's rate, held; made by replaying these inputs through
-// KVLCC2 itself (1 s samples).
+// A free-running-model log: 100 s of straight running with a helmsman's corrections (one of
+// -30 deg and back, beyond 0.8 of the order, and a falling one on the turn's own side), 220 s
+// of steady running, then 35 deg to starboard at the gear's rate, held; made by replaying these
+// inputs through KVLCC2 itself (1 s samples).
 TimeHistory HandSteeredTurn(const test::Kvlcc2& k) {
   TimeHistory inputs;
   inputs.name = "synthetic";
   const double rate = k.file.ship.particulars.rudder_rate;
-  for (int i = 0; i <= 900; ++i) {
+  for (int i = 0; i <= 1100; ++i) {
     Sample s;
     s.t = i;
-    s.delta = i < 20 ? 0 : i < 40 ? 5 * kDeg : i < 60 ? -5 * kDeg : 0;
-    if (i >= 100) s.delta = std::min(35 * kDeg, rate * (i - 100));
+    s.delta = i < 20   ? 0
+              : i < 25 ? -30 * kDeg
+              : i < 30 ? 30 * kDeg
+              : i < 40 ? 0
+              : i < 60 ? 5 * kDeg
+              : i < 70 ? 4 * kDeg
+              : i < 80 ? 2 * kDeg
+                       : 0;
+    if (i >= 300) s.delta = std::min(35 * kDeg, rate * (i - 300));
     s.n = k.approach.n;
     if (i == 0) s.u = k.U;
     inputs.samples.push_back(s);
@@ -40,20 +48,21 @@ TEST(CompareLog, LeavesTheHandSteeredApproachOutAndReplaysExactly) {
       CompareLog(k.file.ship, "KVLCC2", "", log, "synthetic", Environment(), ReplayOptions());
   EXPECT_FALSE(c.zigzag);
   ASSERT_FALSE(c.notes.empty());
-  // The ramp starts at t = 100 s from the neutral rudder held since the last correction ended
-  // at 60 s: the comparison starts there (flat parts before a ramp belong to it).
-  EXPECT_NE(c.notes.front().find("compared from t = 60.0 s"), std::string::npos) << c.notes[0];
+  // The ramp starts at t = 300 s from the neutral rudder held since the last correction ended
+  // at 80 s: the comparison starts there (flat parts before a ramp belong to it; the falling
+  // correction on the same side before does not).
+  EXPECT_NE(c.notes.front().find("compared from t = 80.0 s"), std::string::npos) << c.notes[0];
   ASSERT_FALSE(c.measured.samples.empty());
-  EXPECT_EQ(c.measured.samples.front().t, 60);
+  EXPECT_EQ(c.measured.samples.front().t, 80);
   for (const IndexPair& i : c.indices) {
     if (i.key != "tactical_diameter_L" && i.key != "advance_L") continue;
     ASSERT_TRUE(i.measured && i.replayed && i.predicted) << i.key;
     // The replay integrates the same inputs at the same samples as the log was made with.
     EXPECT_NEAR(*i.replayed, *i.measured, 1e-9) << i.key;
-    // The model's own turn starts from a steady straight approach at the execute's speed, the
-    // log from the state 40 s after the last correction (yaw decayed to below 0.01 deg/s):
-    // 1 % is the spread such a start leaves in a turning index.
-    EXPECT_NEAR(*i.predicted, *i.measured, 0.01 * *i.measured) << i.key;
+    // The model's own turn starts from a steady straight approach; this log's approach is not
+    // steady (KVLCC2 is marginally course-unstable and still yaws slowly after the
+    // corrections), so it is not compared here: Cli.CompareASimulatedLogWithItsOwnModel
+    // compares it on a log with a steady approach.
   }
   EXPECT_LT(c.errors.rms_heading, 1e-9);
 }

@@ -42,25 +42,27 @@ TEST(Replay, ReproducesASimulatedZigZagFromItsOwnInputs) {
     EXPECT_NEAR(a.overshoots[i], b.overshoots[i], 0.01 * kDeg);
 }
 
-// The log's measured wind is applied when the ship has wind data: a straight run in a steady
-// beam wind (simulated with that wind) replays onto itself, and without the wind it does not.
+// The log's measured wind is applied when the ship has wind data, at each stage's time: a turn
+// in a wind that veers and freshens (simulated with that history) replays onto itself, and
+// without the wind it does not.
 TEST(Replay, AppliesTheLogsMeasuredWind) {
   const test::Kvlcc2 k;
   // LoadShip builds the wind table from the file's (assumed) windage and method.
   const Ship<double> ship = LoadShip(test::DataPath("ships/kvlcc2.yaml")).ship;
   ASSERT_TRUE(ship.wind.given());
   Environment env;
-  env.wind.speed = 20;
-  env.wind.from = 90 * kDeg;
+  env.wind.history_time = {0, 300};
+  env.wind.history_speed = {10, 25};
+  env.wind.history_from = {60 * kDeg, 120 * kDeg};
   const MmgModel<double> windy(ship, env);
   TurningCircle t;
   t.duration = 300;
   t.heading_change = 10;
   const TimeHistory sim = SimulateTurningCircle(windy, k.approach, t, k.Step(1.0));
   TimeHistory log = sim;
-  log.wind_time = {0, 1e4};
-  log.wind_speed = {20, 20};
-  log.wind_from = {90 * kDeg, 90 * kDeg};
+  log.wind_time = env.wind.history_time;
+  log.wind_speed = env.wind.history_speed;
+  log.wind_from = env.wind.history_from;
   ReplayOptions o;
   o.dt = 1.0;
   const Replay with = ReplayLog(ship, log, Environment(), o);

@@ -47,7 +47,8 @@ struct Comparison {
   TimeHistory manoeuvre;
   // That manoeuvre's order and approach (speed [m/s], revolutions [1/s]), for its uncertainty.
   std::optional<UncertainManoeuvre> own;
-  double own_speed = 0, own_revolutions = 0;
+  double own_speed = 0, own_revolutions = 0, own_dt = 0;
+  std::optional<double> check;  // the measured zig-zag's check angle, for every analysis [rad]
   std::vector<IndexPair> indices;
   std::vector<std::string> notes;  // what qualifies the numbers: analysis failures, wind, ...
 };
@@ -59,8 +60,9 @@ struct Comparison {
 enum class Analysis { kAuto, kTurn, kZigZag, kNone };
 
 // The share of the time from the execute to the last time at the order (a pull-out or the end
-// of a run comes after) the rudder spends within 2 deg of the order: its largest angle on the
-// first side for a turn, +- its largest angle for a zig-zag.
+// of a run comes after) the rudder spends within 2 deg of the order: the angle held longest (on
+// its side for a turn, at +- that angle for a zig-zag); 0 when that span is less than half
+// the time after the execute.
 double StandardManoeuvreShare(const TimeHistory& log, bool zigzag);
 
 // Replays `log` through the ship (of length L) and analyses both as `analysis` says.

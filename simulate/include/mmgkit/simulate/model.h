@@ -26,6 +26,7 @@
 #include "mmgkit/simulate/ship.h"
 #include "mmgkit/simulate/spectra.h"
 #include "mmgkit/simulate/thruster_force.h"
+#include "mmgkit/simulate/time_history.h"
 #include "mmgkit/simulate/wave_drift_force.h"
 #include "mmgkit/simulate/wind_force.h"
 
@@ -56,6 +57,24 @@ enum StateIndex : int {
 
 template <typename T>
 using State = Eigen::Matrix<T, kStateSize, 1>;
+
+// The time-history sample of a state (its rudder angle as ordered, its revolutions n).
+inline Sample SampleOf(double t, const State<double>& x, double n) {
+  Sample s;
+  s.t = t;
+  s.x = x[kX];
+  s.y = x[kY];
+  s.psi = x[kPsi];
+  s.u = x[kU];
+  s.v = x[kV];
+  s.r = x[kR];
+  s.phi = x[kPhi];
+  s.p = x[kP];
+  s.delta = s.rudder_command = x[kDelta];
+  s.n = n;
+  s.track = x[kTrack];
+  return s;
+}
 
 // Orders the ship obeys during a step.
 struct Controls {

@@ -48,7 +48,8 @@ struct ReplayErrors {
                             // log's mean speed (the angle means little near rest) [rad]
   double rms_position = 0;  // [m]
   // Distance between the simulated and measured positions when the measured ship has run 1, 2
-  // and 5 ship lengths from the start [m]; NaN where the log (or the replay) is shorter.
+  // and 5 ship lengths from the start (by the log's track) [m]; NaN where the log (or the
+  // replay) is shorter.
   double position_at_L[3] = {0, 0, 0};
 };
 inline constexpr double kPositionCheckLengths[3] = {1, 2, 5};
