@@ -280,9 +280,10 @@ FitResult FitTrials(const Ship<double>& ship, const std::vector<TimeHistory>& lo
   // The residuals are not independent: the model's error at one step persists over many (a
   // wrong N_r shows as a slow drift of the heading, not as noise). Treating them as white would
   // make the standard errors far too small, so the covariance is scaled by the residuals'
-  // integrated autocorrelation time tau = 1 + 2 sum rho_k (Geyer's initial positive sequence:
-  // up to the first lag whose autocorrelation is not positive), the largest over the channels:
-  // the number of residuals that carry one independent piece of information.
+  // integrated autocorrelation time tau = 1 + 2 sum rho_k, summed up to the first lag whose
+  // autocorrelation is not positive (a heuristic truncation; each channel's series runs on
+  // across segments), the largest over the channels: the number of residuals that carry one
+  // independent piece of information.
   {
     ceres::Problem::EvaluateOptions eo;
     eo.residual_blocks = segment_blocks;
