@@ -72,6 +72,14 @@ std::string OutputPath(const fs::path& dir, const std::string& name,
   return out.string();
 }
 
+// What the runs were replayed and analysed with, for the JSON outputs.
+nlohmann::json OptionsJson(const po::variables_map& vm, const ReplayOptions& o) {
+  return {{"dt_max_s", o.dt > 0 ? nlohmann::json(o.dt) : nlohmann::json("0.05 L/U")},
+          {"rudder_offset_deg", o.rudder_offset / kDeg},
+          {"measured_wind", o.measured_wind},
+          {"type", vm["type"].as<std::string>()}};
+}
+
 bool WantsHelp(const std::vector<std::string>& args, const po::options_description& o) {
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") {
@@ -145,11 +153,13 @@ int CompareCommand(const std::vector<std::string>& args) {
   if (WantsHelp(args, o)) return 0;
   const po::variables_map vm = ParseShipAndLogs(args, o);
   const ShipFile ship = LoadShipFrom(vm, "ship");
+  const ReplayOptions options = ReplayOptionsFrom(vm);
   const std::vector<Comparison> runs =
       CompareAll(ship, vm["ship"].as<std::string>(), vm["log"].as<std::vector<std::string>>(),
-                 ReplayOptionsFrom(vm), TypeFrom(vm));
+                 options, TypeFrom(vm));
   nlohmann::json j;
   j["mmgkit"] = MMGKIT_VERSION;
+  j["options"] = OptionsJson(vm, options);
   j["runs"] = nlohmann::json::array();
   std::string text;
   for (const Comparison& c : runs) {
@@ -230,6 +240,11 @@ int ValidateCommand(const std::vector<std::string>& args) {
   OutputSet out;
   nlohmann::json j;
   j["mmgkit"] = MMGKIT_VERSION;
+  j["options"] = OptionsJson(vm, options);
+  if (vm.count("uncertain"))
+    j["options"]["uncertain"] = {{"names", vm["uncertain"].as<std::string>()},
+                                 {"relative_std_percent", vm["relative-std"].as<double>()}};
+  j["options"]["uncertainty_section"] = vm.count("uncertainty") > 0;
   j["runs"] = nlohmann::json::array();
   for (const Comparison& c : runs) {
     out.Add(OutputPath(dir, c.id + ".compare.svg", runs), ComparisonSvg(c));

@@ -419,6 +419,9 @@ std::vector<std::string> SplitNames(const std::string& list) {
 std::vector<std::string> FitNames(const Ship<double>& ship, const std::string& list) {
   const std::vector<std::string> names = SplitNames(list), known = CoefficientNames(ship);
   if (names.empty()) throw UsageError("--fit needs at least one coefficient name");
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (std::find(names.begin() + i + 1, names.end(), names[i]) != names.end())
+      throw UsageError("--fit names " + names[i] + " twice");
   for (const std::string& n : names)
     if (std::find(known.begin(), known.end(), n) == known.end()) {
       std::string all;
