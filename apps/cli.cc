@@ -167,6 +167,11 @@ po::variables_map Parse(const std::vector<std::string>& args, const po::options_
                         const char* positional_name) {
   po::positional_options_description pos;
   if (positional_name) pos.add(positional_name, 1);
+  return Parse(args, o, pos);
+}
+
+po::variables_map Parse(const std::vector<std::string>& args, const po::options_description& o,
+                        const po::positional_options_description& pos) {
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(o).positional(pos).run(), vm);
   po::notify(vm);
@@ -182,6 +187,17 @@ void RequireFiniteNumbers(const po::variables_map& vm) {
     if (d && !std::isfinite(*d))
       throw UsageError("--" + name + " must be a finite number, got " + std::to_string(*d));
   }
+}
+
+std::vector<std::string> SplitNames(const std::string& list) {
+  std::vector<std::string> out;
+  std::string name;
+  std::istringstream in(list);
+  while (std::getline(in, name, ',')) {
+    const std::size_t a = name.find_first_not_of(' '), b = name.find_last_not_of(' ');
+    if (a != std::string::npos) out.push_back(name.substr(a, b - a + 1));
+  }
+  return out;
 }
 
 po::options_description CoefficientUncertaintyOptions() {
@@ -209,16 +225,9 @@ std::optional<CoefficientCovariance> CoefficientCovarianceFrom(const po::variabl
                        "one); without it, name coefficients with --uncertain alone");
     names = file.uncertainty->names;
   }
-  if (vm.count("uncertain")) {
-    const std::string list = vm["uncertain"].as<std::string>();
-    for (std::size_t a = 0; a <= list.size();) {
-      const std::size_t b = std::min(list.find(',', a), list.size());
-      const std::string n = list.substr(a, b - a);
-      if (n.empty()) throw UsageError("--uncertain has an empty name: '" + list + "'");
+  if (vm.count("uncertain"))
+    for (const std::string& n : SplitNames(vm["uncertain"].as<std::string>()))
       if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-      a = b + 1;
-    }
-  }
   const double relative = vm["relative-std"].as<double>() / 100;
   if (!(relative >= 0 && relative < 1)) throw UsageError("--relative-std must be in [0, 100) %");
   try {
@@ -650,12 +659,20 @@ void WriteRunOutputs(const po::variables_map& vm, const Run& given, double L, co
 std::optional<po::variables_map> ParseOrHelp(const std::vector<std::string>& args,
                                              const po::options_description& o,
                                              const char* positional_name) {
+  po::positional_options_description pos;
+  if (positional_name) pos.add(positional_name, 1);
+  return ParseOrHelp(args, o, pos);
+}
+
+std::optional<po::variables_map> ParseOrHelp(const std::vector<std::string>& args,
+                                             const po::options_description& o,
+                                             const po::positional_options_description& pos) {
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") {
       std::cout << o;
       return std::nullopt;
     }
-  return Parse(args, o, positional_name);
+  return Parse(args, o, pos);
 }
 
 // A rudder order [rad]: positive, the side given by its own option, within the steering gear's

@@ -39,6 +39,10 @@ po::options_description SimulationOptions();
 po::options_description OutputOptions();
 po::variables_map Parse(const std::vector<std::string>& args, const po::options_description& o,
                         const char* positional_name);
+po::variables_map Parse(const std::vector<std::string>& args, const po::options_description& o,
+                        const po::positional_options_description& pos);
+// Comma-separated names, spaces trimmed, empty ones skipped.
+std::vector<std::string> SplitNames(const std::string& list);
 // UsageError for a number option that is infinite or NaN.
 void RequireFiniteNumbers(const po::variables_map& vm);
 // --uncertainty, --uncertain NAMES, --relative-std PCT, and the covariance they give for `file`
@@ -74,6 +78,10 @@ void WriteRunOutputs(const po::variables_map& vm, const Run& run, double L, cons
 std::optional<po::variables_map> ParseOrHelp(const std::vector<std::string>& args,
                                              const po::options_description& o,
                                              const char* positional_name);
+// The same with several positional arguments (SHIP LOG...).
+std::optional<po::variables_map> ParseOrHelp(const std::vector<std::string>& args,
+                                             const po::options_description& o,
+                                             const po::positional_options_description& pos);
 double RudderOrder(const po::variables_map& vm, const char* option, const char* side_option,
                    double max_rudder);
 

@@ -46,17 +46,16 @@ ReplayOptions ReplayOptionsFrom(const po::variables_map& vm) {
   return o;
 }
 
-// The ship and logs of one command line: positional SHIP LOG..., or SHIP --log LOG ...
-po::variables_map ParseShipAndLogs(const std::vector<std::string>& args,
-                                   const po::options_description& o) {
+// The ship and logs of one command line: positional SHIP LOG..., or SHIP --log LOG ...; none
+// after --help.
+std::optional<po::variables_map> ParseShipAndLogs(const std::vector<std::string>& args,
+                                                  const po::options_description& o) {
   po::positional_options_description pos;
   pos.add("ship", 1).add("log", -1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(o).positional(pos).run(), vm);
-  po::notify(vm);
-  RequireFiniteNumbers(vm);
-  if (!vm.count("ship")) throw UsageError("missing SHIP (a ship file or bundled ship)");
-  if (!vm.count("log")) throw UsageError("missing LOG (one or more measured logs)");
+  std::optional<po::variables_map> vm = ParseOrHelp(args, o, pos);
+  if (!vm) return vm;
+  if (!vm->count("ship")) throw UsageError("missing SHIP (a ship file or bundled ship)");
+  if (!vm->count("log")) throw UsageError("missing LOG (one or more measured logs)");
   return vm;
 }
 
@@ -80,15 +79,6 @@ nlohmann::json OptionsJson(const po::variables_map& vm, const ReplayOptions& o) 
           {"type", vm["type"].as<std::string>()}};
 }
 
-bool WantsHelp(const std::vector<std::string>& args, const po::options_description& o) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << o;
-      return true;
-    }
-  return false;
-}
-
 Analysis TypeFrom(const po::variables_map& vm) {
   const std::string t = vm["type"].as<std::string>();
   if (t == "auto") return Analysis::kAuto;
@@ -107,8 +97,7 @@ std::vector<Comparison> CompareAll(const ShipFile& ship, const std::string& ship
     for (const std::string& w : log.warnings) std::cerr << "warning: " << path << ": " << w << "\n";
     // A log of another scale than the ship (a full-scale run against a model): its speed would
     // be beyond any displacement ship's at this length.
-    double top = 0;
-    for (const Sample& a : log.samples) top = std::max(top, std::hypot(a.u, a.v));
+    const double top = TopSpeed(log);
     const double L = ship.ship.particulars.L_pp, Fn = top / std::sqrt(9.80665 * L);
     if (Fn > 0.6) {
       char buf[200];
@@ -150,8 +139,9 @@ int CompareCommand(const std::vector<std::string>& args) {
   add("json", po::value<std::string>(), "write the comparison as JSON ('-' = standard output)");
   o.add(ReplayOptionsDescription());
   o.add(EstimationOptions());
-  if (WantsHelp(args, o)) return 0;
-  const po::variables_map vm = ParseShipAndLogs(args, o);
+  const auto parsed = ParseShipAndLogs(args, o);
+  if (!parsed) return 0;
+  const po::variables_map& vm = *parsed;
   const ShipFile ship = LoadShipFrom(vm, "ship");
   const ReplayOptions options = ReplayOptionsFrom(vm);
   const std::vector<Comparison> runs =
@@ -198,8 +188,9 @@ int ValidateCommand(const std::vector<std::string>& args) {
   o.add(ReplayOptionsDescription());
   o.add(CoefficientUncertaintyOptions());
   o.add(EstimationOptions());
-  if (WantsHelp(args, o)) return 0;
-  const po::variables_map vm = ParseShipAndLogs(args, o);
+  const auto parsed = ParseShipAndLogs(args, o);
+  if (!parsed) return 0;
+  const po::variables_map& vm = *parsed;
   if (!vm.count("output")) throw UsageError("give the report's folder with -o DIR");
   const ReplayOptions options = ReplayOptionsFrom(vm);
   const ShipFile ship = LoadShipFrom(vm, "ship");
@@ -278,17 +269,16 @@ int ValidateCommand(const std::vector<std::string>& args) {
 }
 
 std::string HeldOutTable(const Ship<double>& start, const Ship<double>& fitted,
-                         const std::string& ship_name, const std::vector<std::string>& logs) {
+                         const std::string& ship_name,
+                         const std::vector<std::pair<std::string, TimeHistory>>& logs) {
   std::ostringstream os;
   os << "held-out logs (not fitted): the model steering each manoeuvre itself from the log's "
         "execute, start and fitted coefficients\n";
   char buf[256];
   int better = 0, worse = 0;
-  for (const std::string& path : logs) {
-    TimeHistory log = ReadTrialLog(path);
-    for (const std::string& w : log.warnings) std::cerr << "warning: " << path << ": " << w << "\n";
+  for (const auto& [path, log] : logs) {
     const Comparison a = CompareLog(start, ship_name, "", log, path, Environment(), {});
-    const Comparison b = CompareLog(fitted, ship_name, "", std::move(log), path, Environment(), {});
+    const Comparison b = CompareLog(fitted, ship_name, "", log, path, Environment(), {});
     os << "  " << path << " ("
        << (!a.analysed ? "replay only"
            : a.zigzag  ? "zig-zag"
@@ -300,7 +290,7 @@ std::string HeldOutTable(const Ship<double>& start, const Ship<double>& fitted,
     for (std::size_t k = 0; k < a.indices.size() && k < b.indices.size(); ++k) {
       const IndexPair& i = a.indices[k];
       const IndexPair& j = b.indices[k];
-      const int dec = i.unit == "L" ? 2 : i.unit == "" ? 3 : 1;
+      const int dec = i.decimals();
       const std::string name = i.name + (i.unit.empty() ? "" : " [" + i.unit + "]");
       std::snprintf(buf, sizeof buf, "    %-30s %9s %9s %9s %9s %9s\n", name.c_str(),
                     Fixed(i.measured, 1, dec).c_str(), Fixed(i.predicted, 1, dec).c_str(),

@@ -311,15 +311,9 @@ int Analyze(const std::vector<std::string>& args) {
                              "with --type zigzag or auto)");
   const double check = vm.count("check") ? vm["check"].as<double>() * kDeg : 0;
   // Random orders or a berthing are no turn or zig-zag: their indices would mean nothing.
-  const double share = StandardManoeuvreShare(th, zigzag);
-  std::string caveat;
-  if (share < (zigzag ? 0.6 : 0.8)) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "not a standard %s: the rudder is at the order's angle only %.0f %% of the time "
-                  "after the execute; its indices are not those of the standard manoeuvre",
-                  zigzag ? "zig-zag" : "turn", 100 * share);
-    caveat = buf;
+  std::string caveat = NotStandardManoeuvre(th, zigzag);
+  if (!caveat.empty()) {
+    caveat += "; its indices are not those of the standard manoeuvre";
     std::cerr << "warning: " << path << ": " << caveat << "\n";
   }
   Run run = AnalyzeRun(fs::path(path).stem().string(),
@@ -402,17 +396,6 @@ int SensitivityCommand(const std::vector<std::string>& args) {
     throw UsageError("--change must be in (-100, 100) %, not 0");
   std::cout << SensitivityTable(Sensitivity(f.ship, speed, step), step);
   return 0;
-}
-
-std::vector<std::string> SplitNames(const std::string& list) {
-  std::vector<std::string> out;
-  std::string name;
-  std::istringstream in(list);
-  while (std::getline(in, name, ',')) {
-    const std::size_t a = name.find_first_not_of(' '), b = name.find_last_not_of(' ');
-    if (a != std::string::npos) out.push_back(name.substr(a, b - a + 1));
-  }
-  return out;
 }
 
 // --fit NAMES, each checked against the ship's coefficients (a usage error otherwise).
@@ -645,9 +628,12 @@ int IdentifyTrials(const std::vector<std::string>& args) {
   const std::vector<std::string> paths = vm["log"].as<std::vector<std::string>>();
   // What the fit's outputs need, checked before the fit: the held-out logs read, not training
   // logs, and the output's folder there.
+  std::vector<std::pair<std::string, TimeHistory>> held_out;
   if (vm.count("validate"))
     for (const std::string& v : vm["validate"].as<std::vector<std::string>>()) {
-      ReadTrialLog(v);
+      held_out.emplace_back(v, ReadTrialLog(v));
+      for (const std::string& w : held_out.back().second.warnings)
+        std::cerr << "warning: " << v << ": " << w << "\n";
       std::error_code ec;
       for (const std::string& p : paths)
         if (fs::equivalent(v, p, ec))
@@ -699,8 +685,7 @@ int IdentifyTrials(const std::vector<std::string>& args) {
     if (!fit.usable())
       std::cout << "(the fit is not a result: " << fit.Status()
                 << "; the held-out figures show what it would predict)\n";
-    std::cout << HeldOutTable(ship.ship, ApplyFit(ship.ship, fit), ship.name,
-                              vm["validate"].as<std::vector<std::string>>());
+    std::cout << HeldOutTable(ship.ship, ApplyFit(ship.ship, fit), ship.name, held_out);
   }
   std::fflush(stdout);
   RequireUsable(fit, vm);

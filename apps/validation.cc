@@ -161,8 +161,7 @@ TimeHistory OwnManoeuvre(const Ship<double>& ship, const TimeHistory& log, bool 
     a.heading = e.heading;
     // Step and divergence limit from the log's highest speed: a model executing from rest (the
     // pond's zig-zags start at 0.01 m/s) would otherwise step by 0.2 L/U = 60 s.
-    double top = e.speed;
-    for (const Sample& p : s) top = std::max(top, std::hypot(p.u, p.v));
+    const double top = std::max(e.speed, TopSpeed(log));
     Integration step;
     step.dt = DefaultTimeStep(model, top);
     step.speed_limit = 5 * top;
@@ -290,6 +289,19 @@ double StandardManoeuvreShare(const TimeHistory& log, bool zigzag) {
   return total > 0 ? at / total : 0;
 }
 
+std::string NotStandardManoeuvre(const TimeHistory& log, bool zigzag) {
+  const double share = StandardManoeuvreShare(log, zigzag);
+  // A turn holds its rudder (the share is the time after the execute less the ramp); a zig-zag
+  // also spends its reversals in transit (MARIN's 10/10: 0.86; the pond's: 0.7-0.9).
+  if (share >= (zigzag ? 0.6 : 0.8)) return "";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "not a standard %s: the rudder is at the order's angle only %.0f %% of the time "
+                "after the execute",
+                zigzag ? "zig-zag" : "turn", 100 * share);
+  return buf;
+}
+
 Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
                       const std::string& ship_path, TimeHistory log, const std::string& log_path,
                       const Environment& environment, const ReplayOptions& options,
@@ -332,18 +344,12 @@ Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,
   if (analysis == Analysis::kAuto) {
     try {
       c.zigzag = LooksLikeZigZag(c.measured);
-      const double share = StandardManoeuvreShare(c.measured, c.zigzag);
-      // A turn holds its rudder (the share is the time after the execute less the ramp); a
-      // zig-zag also spends its reversals in transit (MARIN's 10/10: 0.86; the pond's: 0.7-0.9).
-      if (share < (c.zigzag ? 0.6 : 0.8)) {
+      const std::string reason = NotStandardManoeuvre(c.measured, c.zigzag);
+      if (!reason.empty()) {
         c.analysed = false;
-        char buf[240];
-        std::snprintf(buf, sizeof buf,
-                      "not a standard %s: the rudder is at the order's angle only %.0f %% of the "
-                      "time after the execute; replay errors only (--type turn or zigzag to "
-                      "analyse it all the same)",
-                      c.zigzag ? "zig-zag" : "turn", 100 * share);
-        c.notes.push_back(buf);
+        c.notes.push_back(reason +
+                          "; replay errors only (--type turn or zigzag to analyse it all the "
+                          "same)");
       }
     } catch (const std::exception& e) {
       c.analysed = false;
@@ -566,7 +572,7 @@ std::string ComparisonText(const Comparison& c) {
                 "difference", "replayed");
   os << buf;
   for (const IndexPair& i : c.indices) {
-    const int dec = i.unit == "L" ? 2 : i.unit == "" ? 3 : 1;
+    const int dec = i.decimals();
     const std::string name = i.name + (i.unit.empty() ? "" : " [" + i.unit + "]");
     std::string pred = Fixed(i.predicted, 1, dec);
     if (i.predicted_sd) pred += " +- " + Fixed(i.predicted_sd, 1, dec);
@@ -703,7 +709,7 @@ std::string ValidationHtml(const std::vector<Comparison>& runs,
       os << "<tr><td>" << n + 1 << "</td><td>" << EscapeXml(c.id) << "</td><td>"
          << EscapeXml(c.ship) << "</td><td colspan=\"5\">no indices: see the notes</td></tr>\n";
     for (const IndexPair& i : c.indices) {
-      const int dec = i.unit == "L" ? 2 : i.unit == "" ? 3 : 1;
+      const int dec = i.decimals();
       std::string pred = Fixed(i.predicted, 1, dec);
       if (i.predicted_sd) pred += " &plusmn; " + Fixed(i.predicted_sd, 1, dec);
       os << "<tr><td>" << n + 1 << "</td><td>" << EscapeXml(c.id) << "</td><td>"

@@ -207,22 +207,34 @@ FitResult FitTrials(const Ship<double>& ship, const std::vector<TimeHistory>& lo
   }
 
   // Each log's measured wind (when the ship has wind data), as in a replay (simulate/replay.h).
-  std::vector<Environment> environments(logs.size());
-  fit.measured_wind = 0;
-  for (std::size_t i = 0; i < logs.size(); ++i)
-    if (o.measured_wind && !logs[i].wind_time.empty() && ship.wind.given()) {
-      environments[i].wind.history_time = logs[i].wind_time;
-      environments[i].wind.history_speed = logs[i].wind_speed;
-      environments[i].wind.history_from = logs[i].wind_from;
-      ++fit.measured_wind;
-    }
+  // Every segment gets the part of the history it spans (a sample beyond each end), because the
+  // model, and with it its environment, is built at every evaluation of the residuals: a whole
+  // pond log's history is 7 000 samples.
+  std::vector<Environment> environments(segments.size());
+  std::vector<bool> windy(logs.size(), false);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const Segment& seg = segments[k];
+    const TimeHistory& log = logs[seg.log];
+    if (!o.measured_wind || log.wind_time.empty() || !ship.wind.given()) continue;
+    windy[seg.log] = true;
+    const std::vector<double>& t = log.wind_time;
+    const double t1 = seg.t0 + (seg.u.size() - 1) * seg.h;
+    const std::size_t a =
+        std::max<std::ptrdiff_t>(0, std::lower_bound(t.begin(), t.end(), seg.t0) - t.begin() - 1);
+    const std::size_t b =
+        std::min<std::size_t>(t.size(), std::upper_bound(t.begin(), t.end(), t1) - t.begin() + 1);
+    Wind& w = environments[k].wind;
+    w.history_time.assign(t.begin() + a, t.begin() + b);
+    w.history_speed.assign(log.wind_speed.begin() + a, log.wind_speed.begin() + b);
+    w.history_from.assign(log.wind_from.begin() + a, log.wind_from.begin() + b);
+  }
+  fit.measured_wind = static_cast<int>(std::count(windy.begin(), windy.end(), true));
 
   ceres::Problem problem;
   std::vector<ceres::ResidualBlockId> segment_blocks;
   problem.AddParameterBlock(theta.data(), p);  // first, so the Jacobian's first columns are it
   for (std::size_t i = 0; i < segments.size(); ++i) {
-    auto* functor =
-        new SegmentResidual(ship, positions, segments[i], environments[segments[i].log], o);
+    auto* functor = new SegmentResidual(ship, positions, segments[i], environments[i], o);
     auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, 4>(functor);
     cost->AddParameterBlock(p);
     cost->AddParameterBlock(kSegmentState);

@@ -60,8 +60,7 @@ Replay ReplayLog(const Ship<double>& ship, const TimeHistory& log, const Environ
   const InputTrack inputs(s);
 
   const double L = ship.particulars.L_pp;
-  double top = 0;
-  for (const Sample& a : s) top = std::max(top, std::hypot(a.u, a.v));
+  const double top = TopSpeed(log);
   const double limit = o.speed_limit > 0 ? o.speed_limit : std::max(5 * top, 1.0);
   const double U0 = std::hypot(s.front().u, s.front().v);
   // 0.05 L/U at the initial speed: the identifier's default step (trials.h), well inside RK4's
@@ -119,6 +118,12 @@ Replay ReplayLog(const Ship<double>& ship, const TimeHistory& log, const Environ
     out.simulated.samples.push_back(Record(s[i].t, x, in.delta, in.n));
   }
   return out;
+}
+
+double TopSpeed(const TimeHistory& history) {
+  double top = 0;
+  for (const Sample& a : history.samples) top = std::max(top, std::hypot(a.u, a.v));
+  return top;
 }
 
 ReplayErrors CompareHistories(const TimeHistory& measured, const TimeHistory& simulated, double L) {

@@ -24,6 +24,7 @@ struct IndexPair {
   std::string unit;  // "L", "deg", "s", ""
   std::optional<double> measured, predicted, replayed;
   std::optional<double> predicted_sd;  // standard deviation of the prediction, where known
+  int decimals() const { return unit == "L" ? 2 : unit.empty() ? 3 : 1; }  // as printed
   std::optional<double> difference() const {
     if (!measured || !predicted) return std::nullopt;
     return *predicted - *measured;
@@ -64,6 +65,8 @@ enum class Analysis { kAuto, kTurn, kZigZag, kNone };
 // its side for a turn, at +- that angle for a zig-zag); 0 when that span is less than half
 // the time after the execute.
 double StandardManoeuvreShare(const TimeHistory& log, bool zigzag);
+// Why `log` is not a standard turn (zig-zag) by that share, or "" if it is one.
+std::string NotStandardManoeuvre(const TimeHistory& log, bool zigzag);
 
 // Replays `log` through the ship (of length L) and analyses both as `analysis` says.
 Comparison CompareLog(const Ship<double>& ship, const std::string& ship_name,

@@ -36,6 +36,9 @@ struct Replay {
 Replay ReplayLog(const Ship<double>& ship, const TimeHistory& log,
                  const Environment& environment = Environment(), const ReplayOptions& options = {});
 
+// The highest speed U = hypot(u, v) of a history [m/s].
+double TopSpeed(const TimeHistory& history);
+
 // Time-series errors of a replay against its log, over the samples both have (simulated minus
 // measured).
 struct ReplayErrors {
