@@ -6,11 +6,28 @@ target_compile_definitions(mmgkit_app PUBLIC MMGKIT_VERSION="${PROJECT_VERSION}"
 target_link_libraries(mmgkit_app PUBLIC mmgkit::simulate mmgkit::estimators mmgkit::database
   nlohmann_json::nlohmann_json)
 
-add_executable(mmgkit main.cc cli.cc manoeuvre_commands.cc scenario_command.cc
-  check_helm_command.cc compare_command.cc)
-target_compile_definitions(mmgkit PRIVATE
+find_package(Threads REQUIRED)
+# The commands (not installed): the mmgkit executable is main.cc over them; batch runs them in
+# process, and the Python package links them for its scenario and batch functions.
+add_library(mmgkit_cli STATIC commands.cc cli.cc manoeuvre_commands.cc scenario_command.cc
+  check_helm_command.cc compare_command.cc batch.cc batch_summary.cc batch_command.cc)
+target_include_directories(mmgkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mmgkit_cli PRIVATE
   MMGKIT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MMGKIT_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/mmgkit")
-target_link_libraries(mmgkit PRIVATE mmgkit_app mmgkit::identify mmgkit::estimators mmgkit::database mmgkit::simulate
-  Boost::program_options mmgkit_warnings)
+target_link_libraries(mmgkit_cli PUBLIC mmgkit_app mmgkit::identify mmgkit::estimators
+  mmgkit::database mmgkit::simulate Boost::program_options Threads::Threads
+  PRIVATE mmgkit_warnings)
+# MPI is optional: without it `mmgkit batch` runs on the threads of one process only.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(mmgkit_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(mmgkit_cli PRIVATE MMGKIT_HAVE_MPI=1)
+  message(STATUS "mmgkit batch: MPI found (${MPI_CXX_LIBRARY_VERSION_STRING})")
+else()
+  message(STATUS "mmgkit batch: MPI not found, threads only (install libopenmpi-dev)")
+endif()
+
+add_executable(mmgkit main.cc)
+target_link_libraries(mmgkit PRIVATE mmgkit_cli mmgkit_warnings)
 install(TARGETS mmgkit RUNTIME DESTINATION bin)

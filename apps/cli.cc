@@ -17,6 +17,7 @@
 #include "mmgkit/database/trial_log.h"
 #include "mmgkit/estimators/shallow_water.h"
 #include "mmgkit/estimators/wave_drift.h"
+#include "mmgkit/simulate/coefficients.h"
 #include "mmgkit/simulate/equilibrium.h"
 
 namespace fs = std::filesystem;
@@ -96,12 +97,81 @@ EstimateOptions EstimateOptionsFrom(const po::variables_map& vm) {
   return o;
 }
 
+namespace {
+thread_local Capture* current_capture = nullptr;
+
+const char* ConstraintText(Constraint c) {
+  switch (c) {
+    case Constraint::kPositive:
+      return "must be > 0";
+    case Constraint::kNegative:
+      return "must be < 0";
+    case Constraint::kNonNegative:
+      return "must be >= 0";
+    case Constraint::kFraction:
+      return "must be in [0, 1)";
+    case Constraint::kNone:
+      break;
+  }
+  return "none";
+}
+}  // namespace
+
 // The ship named by option `key`, estimated with the options given if it is a particulars file;
 // the estimate's warnings are printed (standard error) and kept in ShipFile::warnings.
 ShipFile LoadShipFrom(const po::variables_map& vm, const char* key) {
-  ShipFile f = LoadShip(ResolveShip(vm[key].as<std::string>()), EstimateOptionsFrom(vm));
-  for (const std::string& w : f.warnings) std::cerr << "warning: " << f.path << ": " << w << "\n";
+  return LoadShipFrom(vm[key].as<std::string>(), vm);
+}
+
+ShipFile LoadShipFrom(const std::string& ship, const po::variables_map& vm) {
+  Capture* capture = CurrentCapture();
+  ShipFile f = capture && capture->ships
+                   ? capture->ships->Load(ResolveShip(ship), EstimateOptionsFrom(vm))
+                   : LoadShip(ResolveShip(ship), EstimateOptionsFrom(vm));
+  for (const std::string& w : f.warnings) Warn(f.path + ": " + w);
+  if (!capture) return f;
+  for (const auto& [key, value] : capture->coefficients) {
+    const CoefficientSlot slot = FindCoefficient(f.ship, key);
+    if (!slot.value) throw UsageError("the ship " + f.path + " has no coefficient '" + key + "'");
+    if (!SatisfiesConstraint(value, slot.constraint))
+      throw UsageError("coefficient " + key + " = " + std::to_string(value) +
+                       " breaks its physical constraint (" + ConstraintText(slot.constraint) + ")");
+    *slot.value = value;
+    f.sources[key] = "set by the study";
+  }
   return f;
+}
+
+Capture::Capture() { current_capture = this; }
+Capture::~Capture() { current_capture = nullptr; }
+Capture* CurrentCapture() { return current_capture; }
+
+void Warn(const std::string& message) {
+  if (current_capture)
+    current_capture->warnings.push_back(message);
+  else
+    std::cerr << "warning: " << message << "\n";
+}
+
+ShipFile ShipCache::Load(const std::string& path, const EstimateOptions& o) {
+  // The estimate options that change a particulars file's estimate are part of the key.
+  std::ostringstream key;
+  key << path << '|' << o.hull << '|' << o.added_mass << '|' << static_cast<int>(o.friction) << '|'
+      << o.residual << '|' << o.wake << '|' << o.epsilon << '|' << o.allow_extrapolation << '|'
+      << o.model_scale;
+  std::shared_ptr<const ShipFile> ship;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = ships_.find(key.str());
+    if (it != ships_.end()) ship = it->second;
+  }
+  if (!ship) {
+    // Read outside the lock; two threads may both read a new ship once, one copy is kept.
+    auto loaded = std::make_shared<const ShipFile>(LoadShip(path, o));
+    std::lock_guard<std::mutex> lock(mutex_);
+    ship = ships_.emplace(key.str(), loaded).first->second;
+  }
+  return *ship;
 }
 
 po::options_description SimulationOptions() {
@@ -264,7 +334,10 @@ void CommitWithSummary(const po::variables_map& vm, OutputSet& out, const nlohma
   const bool json_stdout = vm.count("json") && vm["json"].as<std::string>() == "-";
   if (vm.count("json") && !json_stdout) out.Add(vm["json"].as<std::string>(), Dump(j));
   out.Commit();
-  std::cout << (json_stdout ? Dump(j) : text);
+  if (Capture* capture = CurrentCapture())
+    capture->summary = j;
+  else
+    std::cout << (json_stdout ? Dump(j) : text);
 }
 
 int Side(const std::string& s, const char* option) {
@@ -415,7 +488,7 @@ void AddWindAndWaves(const po::variables_map& vm, Setup& s) {
     const double speed = vm.count("speed") ? vm["speed"].as<double>() * kKnot / std::sqrt(scale)
                                            : s.file.approach_speed;
     CompleteWaveDrift(s.file, speed);
-    if (estimate) std::cerr << "warning: " << s.file.path << ": " << s.file.warnings.back() << "\n";
+    if (estimate) Warn(s.file.path + ": " + s.file.warnings.back());
     CheckWaves(w, s.file, "--wave-period", scale);
   } else if (!vm["wave-from"].defaulted() || vm.count("wave-spectrum")) {
     throw UsageError("--wave-from and --wave-spectrum need --wave-height and --wave-period");
@@ -479,9 +552,9 @@ Setup Prepare(const po::variables_map& vm) {
     const double speed = SpeedOption(vm, "current") / std::sqrt(scale);
     const std::string given = vm["current"].as<std::string>();
     if (given.find_first_not_of("0123456789.eE+-") == std::string::npos && speed > 0)
-      std::cerr << "warning: --current " << given
-                << " is read as m/s (it was knots before wind came in); give a unit, e.g. " << given
-                << "kn, to be sure\n";
+      Warn("--current " + given +
+           " is read as m/s (it was knots before wind came in); give a unit, e.g. " + given +
+           "kn, to be sure");
     // Not in the model: a uniform current leaves the motion through the water as it is, so the
     // run is simulated and analysed through the water and its track drifts over ground in the
     // outputs (AddEnvironmentToRun).
@@ -557,9 +630,9 @@ Setup Prepare(const po::variables_map& vm) {
       c.warnings.push_back("shallow water: " + w);
   }
   if (vm.count("speed") && scale != 1 && vm["speed"].as<double>() < 3)
-    std::cerr << "warning: --speed " << vm["speed"].as<double>()
-              << " kn is read at full scale (the model then runs at " << c.approach_speed
-              << " m/s); give the full-scale speed\n";
+    Warn("--speed " + std::to_string(vm["speed"].as<double>()) +
+         " kn is read at full scale (the model then runs at " + std::to_string(c.approach_speed) +
+         " m/s); give the full-scale speed");
   c.dt = vm.count("dt") ? vm["dt"].as<double>() : DefaultTimeStep(*s.model, c.approach_speed);
   // Gusts and an irregular sea vary on periods of seconds: at most 1 s (full scale) per step,
   // the scenarios' limit, so that RK4 follows the forcing the ship responds to.
@@ -600,7 +673,7 @@ Setup Prepare(const po::variables_map& vm) {
                   "lengths (coefficients held at the table's ends)",
                   100 * s.model->wave_energy_outside_table());
     c.warnings.push_back(buf);
-    std::cerr << "warning: " << buf << "\n";
+    Warn(buf);
   }
   if (s.model->engine_driven()) {
     const EngineParameters& e = *ship.engine;
@@ -642,14 +715,17 @@ void WriteRunOutputs(const po::variables_map& vm, const Run& given, double L, co
     out.Add(vm["svg"].as<std::string>(),
             run.zigzag ? ZigZagSvg({&run}, title) : TrajectorySvg({&run}, L, title, c ? c->B : 0));
   const bool json_to_stdout = vm.count("json") && vm["json"].as<std::string>() == "-";
-  if (vm.count("json")) {
+  Capture* capture = CurrentCapture();
+  if (vm.count("json") || capture) {
     nlohmann::json j = RunJson(run, L);
     j["mmgkit_version"] = MMGKIT_VERSION;
     if (c) j["conditions"] = ContextJson(*c);
     j["imo_conditions"] = ImoConditionsJson(c ? c->imo : MeasuredRunConditions());
-    out.Add(vm["json"].as<std::string>(), Dump(j));
+    if (vm.count("json") && !(capture && json_to_stdout))
+      out.Add(vm["json"].as<std::string>(), Dump(j));
+    if (capture) capture->summary = std::move(j);
   }
-  if (!json_to_stdout)
+  if (!json_to_stdout && !capture)
     std::cout << (c ? ConditionsText(*c) : std::string())
               << RunText(run, L, c ? c->imo : MeasuredRunConditions());
   out.Commit();

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -28,6 +31,37 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A run of a command inside another program (mmgkit batch, the Python package): while a Capture
+// lives on a thread, the commands there print nothing. Their JSON summary and warnings are kept
+// here (files asked for with --csv, --svg, --json FILE are still written), a ship file is read
+// once per study (`ships`), and a scenario file's text can be given instead of its file.
+struct ShipCache;
+struct Capture {
+  nlohmann::json summary;             // what --json would hold
+  std::vector<std::string> warnings;  // what would have gone to standard error
+  ShipCache* ships = nullptr;         // loads each ship file once (shared between threads)
+  // Set in the ship taken from `ships` before the command sees it: coefficient (key, value).
+  std::vector<std::pair<std::string, double>> coefficients;
+  std::string scenario_path, scenario_text;  // `run` reads this text for this path
+  Capture();
+  ~Capture();
+  Capture(const Capture&) = delete;
+  Capture& operator=(const Capture&) = delete;
+};
+// The capture of this thread, or null.
+Capture* CurrentCapture();
+// A warning: to the capture, else to standard error ("warning: " + message).
+void Warn(const std::string& message);
+// Ship files read once: a ship loaded for the first time under `key` (its path and the estimate
+// options) is kept, and every later request gets a copy. Thread-safe.
+struct ShipCache {
+  ShipFile Load(const std::string& path, const EstimateOptions& options);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const ShipFile>> ships_;
+};
+
 // A file path as given, else the bundled data/FOLDER/NAME.yaml (installed copy first).
 std::string ResolveBundled(const std::string& name, const char* folder, const char* what);
 std::string ResolveShip(const std::string& ship);
@@ -35,6 +69,8 @@ unsigned HelpWidth();
 po::options_description EstimationOptions();
 EstimateOptions EstimateOptionsFrom(const po::variables_map& vm);
 ShipFile LoadShipFrom(const po::variables_map& vm, const char* key);
+// The ship file or bundled ship `ship` (through the capture's cache when there is one).
+ShipFile LoadShipFrom(const std::string& ship, const po::variables_map& vm);
 po::options_description SimulationOptions();
 po::options_description OutputOptions();
 po::variables_map Parse(const std::vector<std::string>& args, const po::options_description& o,

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <mutex>
 #include <stdexcept>
 
 namespace mmgkit::app {
@@ -125,6 +126,9 @@ class BlockSignals {
 }  // namespace
 
 void OutputSet::Commit() const {
+  // One commit at a time: the temporaries' table is shared (mmgkit batch commits from threads).
+  static std::mutex commit_mutex;
+  std::lock_guard<std::mutex> lock(commit_mutex);
   std::vector<Target> targets;
   const mode_t mask = ::umask(0);
   ::umask(mask);

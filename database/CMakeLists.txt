@@ -8,5 +8,6 @@ mmgkit_add_library(database
   src/captive_data.cc
   src/nmea_log.cc
   src/frt_log.cc
-  src/scenario_file.cc)
+  src/scenario_file.cc
+  src/study_file.cc)
 target_link_libraries(mmgkit_database PUBLIC mmgkit::simulate PRIVATE yaml-cpp)

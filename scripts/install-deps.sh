@@ -17,6 +17,10 @@ packages=(
   libclang-rt-14-dev             # libFuzzer and the clang sanitizer runtimes (only recommended by
                                  # clang, and recommends are not installed here)
   llvm-14                        # llvm-symbolizer: source lines in sanitizer reports
+  libopenmpi-dev openmpi-bin     # mmgkit batch across the ranks of a cluster (mpirun)
+  python3-dev pybind11-dev       # the Python package (import mmgkit) over the C++ library
+  python3-numpy python3-pytest   # its arrays and its tests
+  python3-matplotlib             # the Python example's figures
 )
 
 missing=()
