@@ -288,11 +288,13 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   if (!parsed) return 0;
   const po::variables_map& vm = *parsed;
   if (!vm.count("scenario")) throw UsageError("missing SCENARIO (a scenario file)");
-  ScenarioFile sf =
-      ReadScenarioFile(ResolveBundled(vm["scenario"].as<std::string>(), "scenarios", "scenario"));
-  ShipFile ship = LoadShip(ResolveShip(sf.scenario.ship), EstimateOptionsFrom(vm));
-  for (const std::string& w : ship.warnings)
-    std::cerr << "warning: " << ship.path << ": " << w << "\n";
+  const std::string scenario_path =
+      ResolveBundled(vm["scenario"].as<std::string>(), "scenarios", "scenario");
+  const Capture* capture = CurrentCapture();
+  ScenarioFile sf = capture && capture->scenario_path == scenario_path
+                        ? ParseScenarioFile(capture->scenario_text, scenario_path)
+                        : ReadScenarioFile(scenario_path);
+  ShipFile ship = LoadShipFrom(sf.scenario.ship, vm);
   ResolveThrusters(sf, ship.ship);
   Scenario& sc = sf.scenario;
   const Particulars& p = ship.ship.particulars;
@@ -408,6 +410,11 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   nlohmann::json events = nlohmann::json::array();
   for (const ScenarioEvent& ev : run.events) events.push_back({{"t_s", ev.t}, {"what", ev.what}});
   j["events"] = events;
+  // A value, or null where there is none (deep water, no bank). Not the C library's finite(),
+  // which a name looked up before a lambda of that name would find: it printed 0 or 1 here.
+  const auto finite = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
   j["min_under_keel_clearance_m"] = finite(e.min_ukc);
   j["min_under_keel_clearance_t_s"] =
       std::isfinite(e.min_ukc) ? nlohmann::json(e.t_ukc) : nlohmann::json(nullptr);
@@ -423,9 +430,6 @@ int ScenarioCommand(const std::vector<std::string>& args) {
                 {"speed_m_s", std::hypot(last.u, last.v)}};
   j["environment"] = EnvironmentJson(env);
   std::string keeping_text;
-  const auto finite = [](double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-  };
   if (run.autopilot.size() >= 2) {
     const double t0 = run.autopilot.front().t;
     // The operating point holds until the engine, a thruster or a tug is ordered again.
