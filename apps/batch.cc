@@ -279,7 +279,9 @@ std::string StudyCsvRow(const StudyRow& r) {
   return line + "," + CsvField(r.warnings) + "," + CsvField(r.error) + "\n";
 }
 
-std::optional<StudyRow> ParseStudyCsvRow(const Study& s, const std::string& line) {
+std::optional<StudyRow> ParseStudyCsvRow(const Study& s, const std::string& text) {
+  std::string line = text;
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
   const std::optional<std::vector<std::string>> f = SplitCsv(line);
   const std::size_t np = s.parameters.size(), no = s.outputs.size();
   if (!f || f->size() != 4 + np + no) return std::nullopt;
@@ -347,7 +349,12 @@ StudyRunner::StudyRunner(const Study& study, std::string series_dir)
         factor = *from / *UnitFactor(u->dim, u->unit);
         if (u->suffix) suffix = u->unit;
       } else if (!p.unit.empty()) {
-        fail(p.name + " takes a plain number: remove the unit");
+        std::string with_units;
+        for (const OptionUnit& o : kOptionUnits)
+          with_units +=
+              std::string(with_units.empty() ? "" : ", ") + o.option + " [" + o.unit + "]";
+        fail(p.name + " is not an option with a unit (" + with_units +
+             "): any other option takes a plain number, without unit");
       }
     } else if (p.name.rfind("ship.", 0) == 0) {
       if (!p.unit.empty()) fail("ship coefficients are non-dimensional: remove the unit");
@@ -373,8 +380,8 @@ StudyRunner::StudyRunner(const Study& study, std::string series_dir)
   // base does not accept, stops the study here instead of failing every run.
   nlohmann::json summary;
   const StudyRow first = RunPrepared(0, StudyRunParameters(s, 0), &summary);
-  if (!first.ok && first.error.rfind("usage: ", 0) == 0)
-    throw InputError(s.path, 0, 0, "", "run 0 of the study fails: " + first.error.substr(7));
+  if (!first.ok && !first.simulation_failed)
+    throw InputError(s.path, 0, 0, "", "run 0 of the study fails: " + first.error);
   if (!first.ok) return;  // a run that diverged, say: the outputs cannot be checked on it
   for (std::size_t k = 0; k < s.outputs.size(); ++k)
     if (!At(summary, s.outputs[k])) {
@@ -404,7 +411,7 @@ StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
   capture.ships = &ships_;
   std::vector<std::string> args(s.command.begin() + 1, s.command.end());
   try {
-    YAML::Node doc;
+    std::optional<YAML::Node> doc;  // the scenario with this run's fields, when it has any
     for (std::size_t k = 0; k < s.parameters.size(); ++k) {
       const StudyParameter& p = s.parameters[k];
       const double v = values[k];
@@ -419,7 +426,7 @@ StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
         capture.coefficients.emplace_back(p.name.substr(5), v);
       } else {
         if (!doc) doc = YAML::Load(scenario_text_);
-        YAML::Node field = Field(doc, p.name.substr(9), s, p);
+        YAML::Node field = Field(*doc, p.name.substr(9), s, p);
         if (p.unit.empty()) {
           field =
               p.kind == K::kSeed ? std::to_string(static_cast<std::uint64_t>(v)) : ExactNumber(v);
@@ -433,7 +440,7 @@ StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
     }
     if (doc) {
       YAML::Emitter out;
-      out << doc;
+      out << *doc;
       capture.scenario_path = s.scenario;
       capture.scenario_text = out.c_str();
     }
@@ -463,15 +470,18 @@ StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
         v.text = j->dump();
       }
     }
+  } catch (const SimulationError& e) {
+    row.error = e.what();
+    row.simulation_failed = true;
   } catch (const InputError& e) {
     row.error = e.what();
     // A scenario file rejected: its text was written by the study, so say which parameters.
     if (!capture.scenario_text.empty())
       row.error += " (the scenario as the study's parameters set it)";
   } catch (const UsageError& e) {
-    row.error = std::string("usage: ") + e.what();
+    row.error = e.what();
   } catch (const boost::program_options::error& e) {
-    row.error = std::string("usage: ") + e.what();
+    row.error = e.what();
   } catch (const std::exception& e) {
     row.error = e.what();
   }

@@ -28,6 +28,7 @@ struct StudyRow {
   std::vector<Value> outputs;
   std::string warnings;  // the run's warnings, joined by " | "
   std::string error;     // why a failed run failed
+  bool simulation_failed = false;  // it diverged (not an input the base rejects); not in the CSV
 };
 
 // A number in the shortest text that reads back to the same double (std::to_chars).

@@ -125,7 +125,8 @@ ShipFile LoadShipFrom(const po::variables_map& vm, const char* key) {
 
 ShipFile LoadShipFrom(const std::string& ship, const po::variables_map& vm) {
   Capture* capture = CurrentCapture();
-  ShipFile f = capture && capture->ships
+  ShipFile f = capture && capture->ship ? *capture->ship
+               : capture && capture->ships
                    ? capture->ships->Load(ResolveShip(ship), EstimateOptionsFrom(vm))
                    : LoadShip(ResolveShip(ship), EstimateOptionsFrom(vm));
   for (const std::string& w : f.warnings) Warn(f.path + ": " + w);
@@ -725,6 +726,7 @@ void WriteRunOutputs(const po::variables_map& vm, const Run& given, double L, co
       out.Add(vm["json"].as<std::string>(), Dump(j));
     if (capture) capture->summary = std::move(j);
   }
+  if (capture && capture->keep_history) capture->history = run.history;
   if (!json_to_stdout && !capture)
     std::cout << (c ? ConditionsText(*c) : std::string())
               << RunText(run, L, c ? c->imo : MeasuredRunConditions());

@@ -43,6 +43,12 @@ struct Capture {
   // Set in the ship taken from `ships` before the command sees it: coefficient (key, value).
   std::vector<std::pair<std::string, double>> coefficients;
   std::string scenario_path, scenario_text;  // `run` reads this text for this path
+  // The ship the command runs instead of reading its SHIP argument (a ship built or changed in
+  // memory; the argument then only names it in messages).
+  const ShipFile* ship = nullptr;
+  // With keep_history, the time history of the command's run (WriteRunOutputs; a scenario's).
+  bool keep_history = false;
+  std::optional<TimeHistory> history;
   Capture();
   ~Capture();
   Capture(const Capture&) = delete;

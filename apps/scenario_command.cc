@@ -393,6 +393,7 @@ int ScenarioCommand(const std::vector<std::string>& args) {
     warnings.push_back("the revolutions change at once to each order (no engine model)");
 
   const ScenarioRun run = SimulateScenario(model, sc, n0, rated_n);
+  if (Capture* c = CurrentCapture(); c && c->keep_history) c->history = run.history;
   const Extremes e = FindExtremes(run);
   const Sample& last = run.history.samples.back();
 
