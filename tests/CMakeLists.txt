@@ -46,13 +46,14 @@ add_executable(mmgkit_tests
   identify/trials_test.cc
   apps/svg_plot_test.cc
   apps/cli_test.cc
-  apps/validation_test.cc)
+  apps/validation_test.cc
+  apps/batch_test.cc)
 target_include_directories(mmgkit_tests PRIVATE ${PROJECT_SOURCE_DIR})  # "tests/test_data.h"
 target_compile_definitions(mmgkit_tests PRIVATE
   MMGKIT_SHARED_DIR="${MMGKIT_SHARED_DIR}"
   MMGKIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MMGKIT_BINARY="$<TARGET_FILE:mmgkit>")
-target_link_libraries(mmgkit_tests PRIVATE mmgkit_app mmgkit::database mmgkit::simulate
+target_link_libraries(mmgkit_tests PRIVATE mmgkit_cli mmgkit_app mmgkit::database mmgkit::simulate
   mmgkit::estimators mmgkit::identify GTest::gtest_main mmgkit_warnings)
 add_dependencies(mmgkit_tests mmgkit)
 gtest_discover_tests(mmgkit_tests DISCOVERY_TIMEOUT 60)
@@ -67,6 +68,15 @@ if(MMGKIT_TEST_EXAMPLES)
   set_tests_properties(Examples.StandardSetAgainstTheInstalledPackage PROPERTIES TIMEOUT 600)
 endif()
 
+# The Python package's tests (tests/python, pytest) as one test, against the build tree's
+# package and command line; shared-data tests skip themselves without ../shared.
+if(TARGET _mmgkit)
+  add_test(NAME python_tests
+    COMMAND ${MMGKIT_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${MMGKIT_PYTHON_BUILD_DIR};PYTHONDONTWRITEBYTECODE=1;MMGKIT_BINARY=$<TARGET_FILE:mmgkit>;MMGKIT_SHARED_DIR=${MMGKIT_SHARED_DIR}")
+endif()
+
 if(NOT MMGKIT_BUILD_BENCHMARKS)
   return()
 endif()
@@ -78,3 +88,4 @@ target_link_libraries(mmgkit_bench PRIVATE mmgkit::identify mmgkit::estimators m
   mmgkit::simulate
   benchmark::benchmark
   mmgkit_warnings)
+

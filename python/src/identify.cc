@@ -1,0 +1,176 @@
+// Identification: free-running output-error fits to trial logs and captive-test regression, as
+// `mmgkit identify trials` / `identify captive` run them; the fits run without the GIL.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common.h"
+#include "mmgkit/database/captive_data.h"
+#include "mmgkit/identify/captive.h"
+#include "mmgkit/identify/trials.h"
+
+namespace mmgkit::python {
+namespace {
+
+// apps/main.cc FitNames: at least one name, none twice, each one the ship has.
+void CheckFitNames(const Ship<double>& ship, const std::vector<std::string>& names) {
+  if (names.empty()) throw UsageError("fit needs at least one coefficient name");
+  const std::vector<std::string> known = CoefficientNames(ship);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (std::find(names.begin() + i + 1, names.end(), names[i]) != names.end())
+      throw UsageError("fit names " + names[i] + " twice");
+    if (std::find(known.begin(), known.end(), names[i]) == known.end()) {
+      std::string all;
+      for (const std::string& k : known) all += (all.empty() ? "" : ", ") + k;
+      throw UsageError("fit: unknown coefficient '" + names[i] + "'; known: " + all);
+    }
+  }
+}
+
+// The fitted ship as apps/main.cc WriteFittedShip makes it before writing: the values, each
+// source saying where it was identified, and the fit's covariance as the uncertainty section
+// (determined coefficients only).
+ShipFile FittedShip(const ShipFile& ship, const FitResult& fit, const std::string& what) {
+  ShipFile out = ship;
+  out.ship = ApplyFit(ship.ship, fit);
+  for (std::size_t k = 0; k < fit.names.size(); ++k) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (std error %.3g; fit ", fit.std_errors[k]);
+    out.sources[fit.names[k]] = "identified from " + what + buf + fit.Status() +
+                                (fit.usable() ? ")" : ", not usable as it stands)");
+  }
+  CoefficientUncertainty u;
+  u.source = "identified from " + what + " (covariance of the fit, " + fit.Status() + ")";
+  std::vector<std::size_t> kept;
+  for (std::size_t k = 0; k < fit.names.size(); ++k)
+    if (std::isfinite(fit.std_errors[k]) && fit.std_errors[k] > 0) kept.push_back(k);
+  if (!kept.empty()) {
+    u.correlation.resize(kept.size(), kept.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      u.names.push_back(fit.names[kept[i]]);
+      u.std_errors.push_back(fit.std_errors[kept[i]]);
+      for (std::size_t j = 0; j < kept.size(); ++j)
+        u.correlation(i, j) =  // symmetric to the last bit (the reader checks it exactly)
+            i == j ? 1.0
+                   : 0.5 * (fit.correlation(kept[i], kept[j]) + fit.correlation(kept[j], kept[i]));
+    }
+    out.uncertainty = u;
+  }
+  return out;
+}
+
+py::dict FitDict(const FitResult& fit) {
+  py::dict estimates;
+  for (std::size_t k = 0; k < fit.names.size(); ++k) {
+    py::dict e;
+    e["initial"] = fit.initial[k];
+    e["value"] = fit.values[k];
+    e["std_error"] = fit.std_errors[k];
+    estimates[py::str(fit.names[k])] = e;
+  }
+  std::vector<std::string> undetermined;
+  for (int k : fit.undetermined) undetermined.push_back(fit.names[k]);
+  std::vector<double> offsets_deg;
+  for (double o : fit.rudder_offsets) offsets_deg.push_back(o / kDeg);
+  py::dict d;
+  d["estimates"] = estimates;
+  d["names"] = fit.names;
+  d["correlation"] = Eigen::MatrixXd(fit.correlation);
+  d["converged"] = fit.converged;
+  d["usable"] = fit.usable();
+  d["status"] = fit.Status();
+  d["iterations"] = fit.iterations;
+  d["residuals"] = fit.residuals;
+  d["initial_cost"] = fit.initial_cost;
+  d["cost"] = fit.cost;
+  d["rms"] = fit.rms;
+  d["seconds"] = fit.seconds;
+  d["serial_correlation_factor"] = fit.serial_correlation_factor;
+  d["warnings"] = fit.warnings;
+  d["undetermined"] = undetermined;
+  d["at_bound"] = fit.at_bound;
+  d["rudder_offsets_deg"] = offsets_deg;
+  d["measured_wind"] = fit.measured_wind;
+  d["report"] = fit.report;
+  return d;
+}
+
+py::tuple IdentifyTrials(const ShipFile& ship, const std::vector<TimeHistory>& logs,
+                         const std::vector<std::string>& names, const std::string& what,
+                         double segment, std::optional<double> dt, double prior, bool rudder_offset,
+                         double sigma_psi_deg, double sigma_r_deg_s, double sigma_uv,
+                         int max_iterations, bool measured_wind) {
+  if (logs.empty()) throw UsageError("logs needs at least one log");
+  CheckFitNames(ship.ship, names);
+  TrialFitOptions o;
+  o.segment_length = segment;
+  if (dt) {
+    if (!(*dt > 0)) throw UsageError("dt must be positive [s]");
+    o.dt = *dt;
+  }
+  o.prior_relative_sigma = prior;
+  o.fit_rudder_offset = rudder_offset;
+  o.sigma_psi = sigma_psi_deg * kDeg;
+  o.sigma_r = sigma_r_deg_s * kDeg;
+  o.sigma_u = o.sigma_v = sigma_uv;
+  o.max_iterations = max_iterations;
+  o.measured_wind = measured_wind;
+  if (!(o.segment_length > 0 && o.step < o.segment_length))
+    throw UsageError("segment must be positive [L/U] and longer than the step");
+  if (!(max_iterations > 0)) throw UsageError("max_iterations must be positive");
+  ShipFile fitted;
+  FitResult fit;
+  {
+    py::gil_scoped_release release;
+    fit = FitTrials(ship.ship, logs, names, o);
+    fitted = FittedShip(ship, fit, what + ", free-running output error");
+  }
+  return py::make_tuple(std::move(fitted), FitDict(fit));
+}
+
+// At the tests' scale 1:scale (the data's revolutions are the model's); the fitted ship is
+// returned at the ship's own scale, as `identify captive --scale -o` writes it.
+py::tuple IdentifyCaptive(const ShipFile& given, const std::string& path,
+                          const std::vector<std::string>& names, double scale,
+                          bool use_rudder_forces, int max_iterations) {
+  if (!(scale > 0) || !std::isfinite(scale)) throw UsageError("scale must be positive");
+  ShipFile ship = given;
+  if (scale != 1) FroudeScale(ship, scale);
+  CheckFitNames(ship.ship, names);
+  CaptiveFitOptions o;
+  o.use_rudder_forces = use_rudder_forces;
+  o.max_iterations = max_iterations;
+  ShipFile fitted;
+  FitResult fit;
+  std::vector<std::string> warnings;
+  {
+    py::gil_scoped_release release;
+    const Particulars& p = ship.ship.particulars;
+    const CaptiveData data = ReadCaptiveData(path, p.L_pp / p.d);
+    for (const std::string& w : data.warnings) warnings.push_back(path + ": " + w);
+    fit = FitCaptive(ship.ship, data, names, o);
+    fitted = FittedShip(
+        ship, fit, path + ", captive regression of " + std::to_string(data.rows.size()) + " rows");
+    if (scale != 1) FroudeScale(fitted, 1 / scale);
+  }
+  py::dict d = FitDict(fit);
+  py::list all = d["warnings"];
+  for (const std::string& w : warnings) all.append(w);
+  return py::make_tuple(std::move(fitted), d);
+}
+
+}  // namespace
+
+void RegisterIdentify(py::module_& m) {
+  m.def("identify_trials", &IdentifyTrials, py::arg("ship"), py::arg("logs"), py::arg("fit"),
+        py::arg("what"), py::arg("segment"), py::arg("dt") = py::none(), py::arg("prior"),
+        py::arg("rudder_offset"), py::arg("sigma_psi_deg"), py::arg("sigma_r_deg_s"),
+        py::arg("sigma_uv"), py::arg("max_iterations"), py::arg("measured_wind"));
+  m.def("identify_captive", &IdentifyCaptive, py::arg("ship"), py::arg("data"), py::arg("fit"),
+        py::arg("scale"), py::arg("use_rudder_forces"), py::arg("max_iterations"));
+}
+
+}  // namespace mmgkit::python

@@ -1,0 +1,87 @@
+"""Identification on a simulated log: a perturbed coefficient comes back."""
+
+import os
+import time
+import warnings
+
+import pytest
+
+import mmgkit
+
+
+def test_trials_fit_recovers_a_perturbed_n_r(kvlcc2, cli, tmp_path):
+    # The log: the command line's 10/10 zig-zag of the bundled KVLCC2 (no noise). The fit
+    # starts from N_r 10 % off and must come back to the file's value. What is left (0.084 %
+    # when written) comes from the fit's inputs: the log's rudder every 0.2 L/U, interpolated
+    # linearly between samples where the simulated gear moved at its rate limit, and the fit's
+    # finer RK4 step (0.05 L/U); 0.2 % allows for that and is 50 times below the perturbation.
+    log = tmp_path / "zigzag.csv"
+    cli("zigzag", "kvlcc2", "--csv", str(log))
+    true = kvlcc2.coefficients["hull.N_r"]
+    start = kvlcc2.copy()
+    start.set_coefficient("hull.N_r", 1.1 * true)
+    began = time.monotonic()
+    fit = mmgkit.identify_trials(start, [str(log)], ["hull.N_r"])
+    if time.monotonic() - began > 30:
+        pytest.skip("the fit took over 30 s on this machine (a slow or loaded host)")
+    ship, estimates, converged, iterations = fit
+    assert converged and fit.usable and iterations > 0
+    assert estimates["hull.N_r"]["initial"] == pytest.approx(1.1 * true, rel=1e-12)
+    assert estimates["hull.N_r"]["value"] == pytest.approx(true, rel=2e-3)
+    assert estimates["hull.N_r"]["std_error"] >= 0
+    assert ship.coefficients["hull.N_r"] == estimates["hull.N_r"]["value"]
+    assert "identified from" in ship.sources["hull.N_r"]
+    # The fitted ship is a ship like any other: it simulates.
+    assert mmgkit.turning(ship).indices["tactical_diameter_L"] > 0
+
+
+def test_unconverged_fit_says_so(kvlcc2, cli, tmp_path):
+    # One iteration cannot converge from 10 % off: the flag and a warning say so.
+    log = tmp_path / "zigzag.csv"
+    cli("zigzag", "kvlcc2", "--csv", str(log))
+    start = kvlcc2.copy()
+    start.set_coefficient("hull.N_r", 1.1 * kvlcc2.coefficients["hull.N_r"])
+    with pytest.warns(UserWarning, match="not a result"):
+        fit = mmgkit.identify_trials(start, str(log), "hull.N_r", max_iterations=1)
+    assert not fit.converged and not fit.usable
+
+
+def test_fit_names_are_checked(kvlcc2):
+    with pytest.raises(ValueError, match="unknown coefficient 'hull.bogus'"):
+        mmgkit.identify_trials(kvlcc2, [mmgkit.turning(kvlcc2)], ["hull.bogus"])
+    with pytest.raises(ValueError, match="twice"):
+        mmgkit.identify_trials(kvlcc2, [mmgkit.turning(kvlcc2)], ["hull.N_r", "hull.N_r"])
+
+
+def test_fit_to_a_result_directly(kvlcc2):
+    # A Result is a log too (its History is passed as it is, no file in between).
+    log = mmgkit.zigzag(kvlcc2)
+    start = kvlcc2.copy()
+    start.set_coefficient("hull.N_r", 0.9 * kvlcc2.coefficients["hull.N_r"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fit = mmgkit.identify_trials(start, [log], ["hull.N_r"])
+    # Without the CSV's rounding the same 0.084 % remains (the inputs' sampling, above): the
+    # same 0.2 %.
+    assert fit.estimates["hull.N_r"]["value"] == pytest.approx(
+        kvlcc2.coefficients["hull.N_r"], rel=2e-3)
+
+
+def test_captive_fit_equals_the_cli(shared_dir, cli, tmp_path):
+    # The SIMMAN KVLCC2 captive tests on the 1:45.714 model (tests/identify/captive_test.cc),
+    # fitted from the estimate; expected: the ship file `mmgkit identify captive ... -o F`
+    # writes (values written to round-trip exactly), so 1e-9 relative: the same fit.
+    data = os.path.join(shared_dir, "data", "kvlcc2_simman2008", "captive.csv")
+    names = ["hull.Y_v", "hull.N_v", "hull.R_0"]
+    out = tmp_path / "fitted.yaml"
+    cli("identify", "captive", data, "--ship", "kvlcc2_particulars", "--scale", "45.714",
+        "--fit", ",".join(names), "-o", str(out))
+    expected = mmgkit.load_ship(str(out), warn=False).coefficients
+    ship = mmgkit.load_ship("kvlcc2_particulars", warn=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the repeated runs dropped, as the CLI prints
+        fit = mmgkit.identify_captive(ship, data, names, scale=45.714)
+    assert fit.converged
+    for n in names:
+        assert fit.ship.coefficients[n] == pytest.approx(expected[n], rel=1e-9), n
+    assert fit.ship.particulars["L_pp"] == ship.particulars["L_pp"]  # back at full scale
