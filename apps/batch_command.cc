@@ -313,7 +313,7 @@ int BatchCommand(const std::vector<std::string>& args) {
       out.Add(dir + "/report.html", StudyReportHtml(study, summary, figures));
       out.Commit();
       std::cout << summary.text;
-      if (interrupted) {
+      if (interrupted && static_cast<long>(table.size()) < total) {
         std::cerr << "mmgkit batch: interrupted after " << table.size() << " of " << total
                   << " runs; the table holds those. Run the same command again to resume.\n";
         status = 130;

@@ -68,6 +68,16 @@ if(MMGKIT_TEST_EXAMPLES)
   set_tests_properties(Examples.StandardSetAgainstTheInstalledPackage PROPERTIES TIMEOUT 600)
 endif()
 
+# mmgkit batch end to end: interrupted and resumed, and over two MPI ranks where mpiexec was
+# found (not in instrumented builds, where Open MPI's own allocations would be reported).
+set(batch_mpiexec "")
+if(MPIEXEC_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(batch_mpiexec ${MPIEXEC_EXECUTABLE})
+endif()
+add_test(NAME Batch.InterruptedResumesAndMpiRanksGiveOneTable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/batch_test.sh $<TARGET_FILE:mmgkit> ${batch_mpiexec})
+set_tests_properties(Batch.InterruptedResumesAndMpiRanksGiveOneTable PROPERTIES TIMEOUT 300)
+
 # The Python package's tests (tests/python, pytest) as one test, against the build tree's
 # package and command line; shared-data tests skip themselves without ../shared.
 if(TARGET _mmgkit)
@@ -81,10 +91,12 @@ if(NOT MMGKIT_BUILD_BENCHMARKS)
   return()
 endif()
 find_package(benchmark REQUIRED)
-add_executable(mmgkit_bench bench/model_bench.cc bench/estimate_bench.cc bench/identify_bench.cc)
+add_executable(mmgkit_bench bench/model_bench.cc bench/estimate_bench.cc bench/identify_bench.cc
+  bench/batch_bench.cc)
+target_include_directories(mmgkit_bench PRIVATE ${PROJECT_SOURCE_DIR})  # "apps/batch.h"
 target_compile_definitions(mmgkit_bench PRIVATE MMGKIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MMGKIT_SHARED_DIR="${MMGKIT_SHARED_DIR}")
-target_link_libraries(mmgkit_bench PRIVATE mmgkit::identify mmgkit::estimators mmgkit::database
+target_link_libraries(mmgkit_bench PRIVATE mmgkit_cli mmgkit::identify mmgkit::estimators mmgkit::database
   mmgkit::simulate
   benchmark::benchmark
   mmgkit_warnings)
