@@ -19,6 +19,7 @@ target_link_libraries(mmgkit_cli PUBLIC mmgkit_app mmgkit::identify mmgkit::esti
   mmgkit::database mmgkit::simulate Boost::program_options Threads::Threads
   PRIVATE mmgkit_warnings)
 # MPI is optional: without it `mmgkit batch` runs on the threads of one process only.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; not the deprecated C++ bindings (libmpi_cxx)
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
   target_link_libraries(mmgkit_cli PRIVATE MPI::MPI_CXX)

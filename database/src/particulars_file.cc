@@ -235,14 +235,39 @@ ParticularsFile LoadParticularsFile(const std::string& path) {
   return ParseParticularsFile(detail::ReadWholeFile(path, "particulars file"), path);
 }
 
-std::string FileFormat(const std::string& path) {
+std::string FileFormat(const std::string& path) { return ReadFormattedFile(path).format; }
+
+FormattedText ReadFormattedFile(const std::string& path) {
+  FormattedText f;
+  f.text = detail::ReadWholeFile(path, "ship or particulars file");
+  // A top-level "format: NAME" line, as every mmgkit file writes it, is read without parsing
+  // the document (a ship file's YAML parse is most of the time a short run takes); anything
+  // else (flow style, a quoted key) goes through the parser.
+  std::size_t start = 0;
+  while (start < f.text.size()) {
+    std::size_t end = f.text.find('\n', start);
+    if (end == std::string::npos) end = f.text.size();
+    const std::string line = f.text.substr(start, end - start);
+    if (line.rfind("format:", 0) == 0) {
+      std::string v = line.substr(7);
+      v = v.substr(0, v.find(" #"));
+      const auto first = v.find_first_not_of(" \t"), last = v.find_last_not_of(" \t\r");
+      if (first != std::string::npos) v = v.substr(first, last - first + 1);
+      if (!v.empty() && v.find_first_of("\"'{}[],&*!|>%@`") == std::string::npos) {
+        f.format = v;
+        return f;
+      }
+      break;
+    }
+    start = end + 1;
+  }
   try {
-    const YAML::Node root = YAML::Load(detail::ReadWholeFile(path, "ship or particulars file"));
+    const YAML::Node root = YAML::Load(f.text);
     if (root.IsMap() && root["format"] && root["format"].IsScalar())
-      return root["format"].as<std::string>();
+      f.format = root["format"].as<std::string>();
   } catch (const YAML::Exception&) {
   }
-  return "";
+  return f;
 }
 
 }  // namespace mmgkit

@@ -648,9 +648,10 @@ Estimate EstimateShip(const ParticularsFile& file, const EstimateOptions& option
 }
 
 ShipFile LoadShip(const std::string& path, const EstimateOptions& options) {
-  ShipFile f = FileFormat(path) == "mmgkit-particulars/1"
-                   ? EstimateShip(LoadParticularsFile(path), options).ship
-                   : LoadShipFile(path);
+  const FormattedText file = ReadFormattedFile(path);
+  ShipFile f = file.format == "mmgkit-particulars/1"
+                   ? EstimateShip(ParseParticularsFile(file.text, path), options).ship
+                   : ParseShipFile(file.text, path);
   try {
     CompleteWindLoad(f.ship);
   } catch (const std::invalid_argument& e) {

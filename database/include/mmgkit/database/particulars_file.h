@@ -82,5 +82,10 @@ ParticularsFile ParseParticularsFile(const std::string& text, const std::string&
 
 // The `format:` of a YAML file ("mmgkit-ship/1", "mmgkit-particulars/1"), or "" if none.
 std::string FileFormat(const std::string& path);
+// A file's text and its format, read once (so that the caller parses it once, not twice).
+struct FormattedText {
+  std::string format, text;
+};
+FormattedText ReadFormattedFile(const std::string& path);
 
 }  // namespace mmgkit
