@@ -44,19 +44,23 @@ set(MMGKIT_PYTHON ${MMGKIT_PYTHON} PARENT_SCOPE)  # tests/CMakeLists.txt runs py
 message(STATUS "mmgkit Python package: with ${MMGKIT_PYTHON}")
 
 # One file per group of functions; a new group is one more file here and one Register call in
-# module.cc (docs/python.md).
-pybind11_add_module(_mmgkit MODULE
+# module.cc (docs/python.md). NO_EXTRAS: no link-time optimisation (it buys nothing here, and an
+# LTO internal compiler error was seen once with concurrent builds) and no stripping.
+pybind11_add_module(_mmgkit MODULE NO_EXTRAS
   src/module.cc
   src/common.cc
   src/errors.cc
   src/ship.cc
   src/manoeuvres.cc
+  src/batch.cc
   src/logs.cc
   src/identify.cc)
 target_compile_definitions(_mmgkit PRIVATE
   MMGKIT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   MMGKIT_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/mmgkit")
-target_link_libraries(_mmgkit PRIVATE mmgkit_app mmgkit::identify mmgkit::estimators
+# The commands of the command line (apps/commands.h Dispatch, apps/cli.h Capture), which the
+# manoeuvres, scenarios and batches run in process.
+target_link_libraries(_mmgkit PRIVATE mmgkit_cli mmgkit_app mmgkit::identify mmgkit::estimators
   mmgkit::database mmgkit::simulate mmgkit_warnings)
 
 # The package in the build tree: the module beside a copy of the Python layer.

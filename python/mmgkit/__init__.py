@@ -13,7 +13,12 @@ columns of its ``--csv``. See docs/python.md.
 3.11...
 """
 
+import csv as _csv
+import json as _json
+import math as _math
+import operator as _operator
 import os as _os
+import shlex as _shlex
 import warnings as _warnings
 
 from . import _mmgkit
@@ -31,8 +36,8 @@ __version__ = _mmgkit.__version__
 __all__ = [
     "Error", "InputError", "UsageError", "SimulationError", "Ship", "History", "Result",
     "Fit", "load_ship", "estimate", "turning", "zigzag", "spiral", "reverse_spiral",
-    "pull_out", "stop", "coast", "speed_change", "course_change", "read_log", "analyze",
-    "identify_trials", "identify_captive", "data_dirs",
+    "pull_out", "stop", "coast", "speed_change", "course_change", "run_scenario", "batch",
+    "BatchResult", "read_log", "analyze", "identify_trials", "identify_captive", "data_dirs",
 ]
 
 
@@ -52,9 +57,9 @@ def data_dirs():
     return dirs
 
 
-def _warn_all(messages, prefix=""):
+def _warn_all(messages, prefix="", stacklevel=3):
     for m in messages:
-        _warnings.warn(prefix + m, stacklevel=3)
+        _warnings.warn(prefix + m, stacklevel=stacklevel)
 
 
 # --------------------------------------------------------------------------------------------
@@ -133,11 +138,14 @@ class Result:
             rudder_command_deg, n_rps, track_m, event (1.0 at a located event), phi_deg,
             p_deg_s. Copies: changing them changes nothing else.
         raw: the C++ time history (mmgkit.History), e.g. to write it as CSV or fit to it.
+        warnings: what the command warned of (also issued with warnings.warn, except the
+            ship's own warnings, which load_ship issued).
     """
 
-    def __init__(self, raw, indices):
+    def __init__(self, raw, indices, warnings=()):
         self.raw = raw
         self.indices = indices
+        self.warnings = list(warnings)
         self._history = None
 
     @property
@@ -152,28 +160,137 @@ class Result:
             f.write(_mmgkit.write_csv(self.raw))
 
     def __repr__(self):
-        title = (self.indices or {}).get("title", self.raw.name or "run")
+        i = self.indices or {}
+        title = i.get("title", i.get("scenario", self.raw.name or "run"))
         return "<mmgkit.Result %s: %d samples>" % (title, len(self.raw))
 
 
-def _options(speed, rpm, rps, depth, dt, engine):
-    if rpm is not None and rps is not None:
-        raise UsageError("give rpm or rps, not both")
-    if rpm is not None:
-        rps = float(rpm) / 60.0
-    return _mmgkit.RunOptions(speed=speed, rps=rps, depth=depth, dt=dt, engine=engine)
+# Every manoeuvre is its command of the command line, run in process (apps/commands.h Dispatch
+# under a Capture): the keyword arguments become its options, the ship is handed over in
+# memory, and the command's JSON and time history come back. Numbers are passed as the
+# shortest text that reads back to the same double (repr).
+
+_KNOT = 1852.0 / 3600.0  # m/s, as apps/cli.h kKnot
+
+
+def _number(value):
+    return repr(float(value))
+
+
+def _knots(speed):
+    """A speed [m/s] as the knots of --speed: the double q with q * 1852/3600 == speed when
+    there is one (the command line multiplies by 1852/3600), else the nearest."""
+    v = float(speed)
+    q = v / _KNOT
+    for c in (q, _math.nextafter(q, _math.inf), _math.nextafter(q, -_math.inf)):
+        if c * _KNOT == v:
+            return repr(c)
+    return repr(q)
+
+
+def _metres_per_second(speed):
+    return repr(float(speed)) + "m/s"  # with its unit: read as m/s, no warning
+
+
+# keyword -> (option of the simulating commands, text of its value)
+_CONDITIONS = {
+    "speed": ("--speed", _knots),
+    "rpm": ("--rpm", _number),
+    "rps": ("--rps", _number),
+    "scale": ("--scale", _number),
+    "depth": ("--depth", _number),
+    "dt": ("--dt", _number),
+    "engine": ("--engine", str),
+    "stopped_shaft": ("--stopped-shaft", str),
+    "current": ("--current", _metres_per_second),
+    "current_from_deg": ("--current-from", _number),
+    "wind": ("--wind", _metres_per_second),
+    "wind_from_deg": ("--wind-from", _number),
+    "gusts": ("--gusts", str),
+    "wave_height": ("--wave-height", _number),
+    "wave_period": ("--wave-period", _number),
+    "wave_from_deg": ("--wave-from", _number),
+    "wave_spectrum": ("--wave-spectrum", str),
+    "seed": ("--seed", lambda s: str(_operator.index(s))),
+}
+
+
+def _arguments(conditions, options, **command):
+    """The command's arguments: its own options (``command``: option name without the
+    dashes -> value; None: left out, True: a flag), the conditions, then ``options``."""
+    args = []
+    for name, value in command.items():
+        if value is None or value is False:
+            continue
+        args.append("--" + name.replace("_", "-"))
+        if value is not True:
+            args.append(value if isinstance(value, str) else _number(value))
+    for key, value in conditions.items():
+        if key not in _CONDITIONS:
+            raise TypeError("unexpected keyword argument '%s' (the conditions: %s)"
+                            % (key, ", ".join(_CONDITIONS)))
+        if value is not None:
+            option, text = _CONDITIONS[key]
+            args += [option, text(value)]
+    return args + _options(options)
+
+
+def _options(options):
+    if options is None:
+        return []
+    if isinstance(options, str):
+        return _shlex.split(options)
+    return [_os.fspath(o) if isinstance(o, _os.PathLike) else str(o) for o in options]
+
+
+def _ship_argument(ship):
+    # Only names the ship (the command runs the one handed over); never read as an option.
+    name = ship.name or "ship"
+    return "ship" if name.startswith("-") else name
+
+
+def _warn_run(warnings, ship, stacklevel):
+    """The command's warnings but the ship's own (load_ship issued them); stacklevel: of the
+    caller's line, counted from here."""
+    known = set()
+    if ship is not None:
+        known = {ship.path + ": " + w for w in ship.warnings}
+    _warn_all((w for w in warnings if w not in known), stacklevel=stacklevel + 1)
+
+
+def _dispatch(command, ship, args):
+    ship = _ship(ship)
+    indices, raw, warnings, _ = _mmgkit.dispatch(command, [_ship_argument(ship)] + args, ship)
+    _warn_run(warnings, ship, 4)
+    return Result(raw, indices, warnings)
 
 
 _CONDITIONS_DOC = """
-        speed: approach speed [m/s] (default: the ship file's approach speed).
-        rpm, rps: propeller revolutions [1/min] or [1/s] (default: the ship file's at its own
-            speed in deep water, else the self-propulsion point).
+        speed: approach speed [m/s, full scale] (default: the ship file's approach speed).
+        rpm, rps: propeller revolutions [1/min] or [1/s], full scale (default: the ship
+            file's at its own speed in deep water, else the self-propulsion point).
+        scale: run the Froude-scaled model of 1:scale (speed, revolutions, depth, wind,
+            current and waves stay full-scale values and are converted).
         depth: uniform water depth [m] (default: deep water); the shallow-water factors of
             the estimators apply.
         dt: RK4 time step [s] (default: 0.2 L/U, at most a twentieth of a 4-DOF roll period).
         engine: None (the ship file's engine), "fixed" (revolutions held at the order) or an
             engine sized from the approach: "slow_speed_diesel", "medium_speed_diesel",
-            "steam_turbine", "electric"."""
+            "steam_turbine", "electric".
+        stopped_shaft: twin screw: "port" or "starboard" shaft stopped at the execute.
+        current [m/s], current_from_deg [deg from north]: a uniform current.
+        wind [m/s at 10 m], wind_from_deg [deg from north], gusts ("davenport", "harris",
+            "npd", "api"; default steady): the ship needs a wind section.
+        wave_height [m], wave_period [s], wave_from_deg [deg from north], wave_spectrum
+            (None: a regular wave; "jonswap", "ittc": Hs and Tp of a sea).
+        seed: integer seed of the gusts' and the sea's random phases (default 1).
+        options: more arguments of the command, as on the command line (a list, or one
+            string split as a shell does), e.g. ["--svg", "turn.svg"]; not those the
+            keywords give (the command refuses an option given twice).
+
+    Raises:
+        UsageError: what the command line refuses (its message names its options: --rudder
+            for rudder_deg, --speed in knots for speed, ...); InputError, SimulationError."""
 
 
 def _doc(text):
@@ -191,20 +308,24 @@ def _doc(text):
         side: "starboard" or "port".
         heading_change_deg: end of the turn [deg of heading change].
         duration: end of the turn by time [s] (whichever comes first).
-        pull_out: after the turn, rudder amidships and record the pull-out.
-        pull_out_duration: time after midships [s] (default 20 L/U).
+        pull_out: after the turn, rudder amidships and record the pull-out (20 L/U).
+        pull_out_duration: not available (``mmgkit turn`` has no such option): a UsageError
+            unless None; pull_out(ship, duration=...) runs a pull-out of a given length.
 {conditions}
 
     Returns:
         Result with indices advance_L, transfer_L, tactical_diameter_L, time_to_90_s, ...
     """)
-def turning(ship, rudder_deg=35.0, side="starboard", *, speed=None, rpm=None, rps=None,
-            heading_change_deg=720.0, duration=None, pull_out=False, pull_out_duration=None,
-            depth=None, dt=None, engine=None):
-    raw, indices = _mmgkit.turning(_ship(ship), _options(speed, rpm, rps, depth, dt, engine),
-                                   float(rudder_deg), side, float(heading_change_deg),
-                                   duration, bool(pull_out), pull_out_duration)
-    return Result(raw, indices)
+def turning(ship, rudder_deg=35.0, side="starboard", *, heading_change_deg=720.0,
+            duration=None, pull_out=False, pull_out_duration=None, options=None,
+            **conditions):
+    if pull_out_duration is not None:
+        raise UsageError("pull_out_duration: `mmgkit turn` has no such option (its pull-out "
+                         "lasts 20 L/U); pull_out(ship, duration=...) runs one of a given "
+                         "length")
+    return _dispatch("turn", ship, _arguments(
+        conditions, options, rudder=rudder_deg, side=side, heading_change=heading_change_deg,
+        duration=duration, pull_out=bool(pull_out)))
 
 
 @_doc("""Zig-zag (``mmgkit zigzag``).
@@ -221,10 +342,10 @@ def turning(ship, rudder_deg=35.0, side="starboard", *, speed=None, rpm=None, rp
         Result with indices overshoots_deg, reversal_times_s, time_to_first_check_s, ...
     """)
 def zigzag(ship, rudder_deg=10.0, check_deg=None, first="starboard", reversals=4, *,
-           speed=None, rpm=None, rps=None, depth=None, dt=None, engine=None):
-    raw, indices = _mmgkit.zigzag(_ship(ship), _options(speed, rpm, rps, depth, dt, engine),
-                                  float(rudder_deg), check_deg, first, int(reversals))
-    return Result(raw, indices)
+           options=None, **conditions):
+    return _dispatch("zigzag", ship, _arguments(
+        conditions, options, rudder=rudder_deg, check=check_deg, first=first,
+        reversals=str(_operator.index(reversals))))
 
 
 @_doc("""Dieudonne spiral (``mmgkit spiral``): the rudder stepped from starboard to port and
@@ -235,11 +356,9 @@ def zigzag(ship, rudder_deg=10.0, check_deg=None, first="starboard", reversals=4
         hold: time at each rudder angle [s] (default 40 L/U).
 {conditions}
     """)
-def spiral(ship, max_rudder_deg=25.0, *, hold=None, speed=None, rpm=None, rps=None,
-           depth=None, dt=None, engine=None):
-    raw, indices = _mmgkit.spiral(_ship(ship), _options(speed, rpm, rps, depth, dt, engine),
-                                  float(max_rudder_deg), hold)
-    return Result(raw, indices)
+def spiral(ship, max_rudder_deg=25.0, *, hold=None, options=None, **conditions):
+    return _dispatch("spiral", ship, _arguments(conditions, options, max_rudder=max_rudder_deg,
+                                                hold=hold))
 
 
 @_doc("""Bech reverse spiral (``mmgkit reverse-spiral``): an autopilot holds each ordered
@@ -250,12 +369,10 @@ def spiral(ship, max_rudder_deg=25.0, *, hold=None, speed=None, rpm=None, rps=No
         hold: time at each order [s] (default 40 L/U).
 {conditions}
     """)
-def reverse_spiral(ship, max_r_prime=0.5, step=0.05, *, hold=None, speed=None, rpm=None,
-                   rps=None, depth=None, dt=None, engine=None):
-    raw, indices = _mmgkit.reverse_spiral(
-        _ship(ship), _options(speed, rpm, rps, depth, dt, engine), float(max_r_prime),
-        float(step), hold)
-    return Result(raw, indices)
+def reverse_spiral(ship, max_r_prime=0.5, step=0.05, *, hold=None, options=None,
+                   **conditions):
+    return _dispatch("reverse-spiral", ship, _arguments(conditions, options, max_r=max_r_prime,
+                                                        step=step, hold=hold))
 
 
 @_doc("""Pull-out from steady turns both ways (``mmgkit pullout``).
@@ -270,11 +387,13 @@ def reverse_spiral(ship, max_r_prime=0.5, step=0.05, *, hold=None, speed=None, r
         ``mmgkit pullout --json`` (starboard/port residual_r_prime, stable, half_life_s;
         stable, residual_difference); each Result's indices are None.
     """)
-def pull_out(ship, rudder_deg=35.0, *, duration=None, speed=None, rpm=None, rps=None,
-             depth=None, dt=None, engine=None):
-    stbd, port, indices = _mmgkit.pull_out(
-        _ship(ship), _options(speed, rpm, rps, depth, dt, engine), float(rudder_deg), duration)
-    return indices, Result(stbd, None), Result(port, None)
+def pull_out(ship, rudder_deg=35.0, *, duration=None, options=None, **conditions):
+    ship = _ship(ship)
+    args = [_ship_argument(ship)] + _arguments(conditions, options, rudder=rudder_deg,
+                                               duration=duration)
+    indices, stbd, port, warnings = _mmgkit.pull_out(args, ship)
+    _warn_run(warnings, ship, 3)
+    return indices, Result(stbd, None, warnings), Result(port, None, warnings)
 
 
 @_doc("""Crash stop (``mmgkit stop``): an engine order at t = 0, rudder amidships, until the
@@ -285,12 +404,9 @@ def pull_out(ship, rudder_deg=35.0, *, duration=None, speed=None, rpm=None, rps=
         order_rps: ordered revolutions [1/s] instead of the telegraph order.
 {conditions}
     """)
-def stop(ship, order="full_astern", *, order_rps=None, speed=None, rpm=None, rps=None,
-         depth=None, dt=None, engine=None):
-    raw, indices = _mmgkit.engine_order(
-        _ship(ship), _options(speed, rpm, rps, depth, dt, engine), "dead_in_water", order,
-        order_rps, 0.25, None)
-    return Result(raw, indices)
+def stop(ship, order="full_astern", *, order_rps=None, options=None, **conditions):
+    return _dispatch("stop", ship, _arguments(conditions, options, order=order,
+                                              order_rps=order_rps))
 
 
 @_doc("""Stop engine, coasting (``mmgkit coast``) until the speed has fallen to
@@ -302,12 +418,10 @@ def stop(ship, order="full_astern", *, order_rps=None, speed=None, rpm=None, rps
         to_fraction: end of the run, a fraction of the approach speed in (0, 1).
 {conditions}
     """)
-def coast(ship, order="stop", *, to_fraction=0.25, order_rps=None, speed=None, rpm=None,
-          rps=None, depth=None, dt=None, engine=None):
-    raw, indices = _mmgkit.engine_order(
-        _ship(ship), _options(speed, rpm, rps, depth, dt, engine), "speed_fraction", order,
-        order_rps, float(to_fraction), None)
-    return Result(raw, indices)
+def coast(ship, order="stop", *, to_fraction=0.25, order_rps=None, options=None,
+          **conditions):
+    return _dispatch("coast", ship, _arguments(conditions, options, order=order,
+                                               order_rps=order_rps, to=to_fraction))
 
 
 @_doc("""Speed change by a telegraph order (``mmgkit speed-change``).
@@ -318,12 +432,10 @@ def coast(ship, order="stop", *, to_fraction=0.25, order_rps=None, speed=None, r
         duration: length of the run [s] (default 100 L/U).
 {conditions}
     """)
-def speed_change(ship, order="half_ahead", *, duration=None, order_rps=None, speed=None,
-                 rpm=None, rps=None, depth=None, dt=None, engine=None):
-    raw, indices = _mmgkit.engine_order(
-        _ship(ship), _options(speed, rpm, rps, depth, dt, engine), "duration", order,
-        order_rps, 0.25, duration)
-    return Result(raw, indices)
+def speed_change(ship, order="half_ahead", *, duration=None, order_rps=None, options=None,
+                 **conditions):
+    return _dispatch("speed-change", ship, _arguments(conditions, options, order=order,
+                                                      order_rps=order_rps, duration=duration))
 
 
 @_doc("""Course change / initial turning (``mmgkit course-change``): rudder until the new
@@ -337,12 +449,143 @@ def speed_change(ship, order="half_ahead", *, duration=None, order_rps=None, spe
 {conditions}
     """)
 def course_change(ship, rudder_deg=10.0, change_deg=20.0, *, counter_deg=None,
-                  side="starboard", speed=None, rpm=None, rps=None, depth=None, dt=None,
-                  engine=None):
-    raw, indices = _mmgkit.course_change(
-        _ship(ship), _options(speed, rpm, rps, depth, dt, engine), float(rudder_deg),
-        float(change_deg), counter_deg, side)
-    return Result(raw, indices)
+                  side="starboard", options=None, **conditions):
+    return _dispatch("course-change", ship, _arguments(
+        conditions, options, rudder=rudder_deg, change=change_deg, counter=counter_deg,
+        side=side))
+
+
+# --------------------------------------------------------------------------------------------
+# Scenarios and batches
+
+
+def _bundled(name, folder):
+    """A file as given, else FOLDER/NAME.yaml in data_dirs(), else the name as it is (the
+    command line then looks in the source tree's data and the install prefix's)."""
+    name = _os.fspath(name)
+    if _os.path.exists(name):
+        return name
+    for d in data_dirs():
+        path = _os.path.join(d, folder, name + ".yaml")
+        if _os.path.exists(path):
+            return path
+    return name
+
+
+def run_scenario(scenario, ship=None, options=None):
+    """Run a scenario file (``mmgkit run SCENARIO``, docs/scenario_file.md).
+
+    Args:
+        scenario: a scenario file (mmgkit-scenario/1) or a bundled one: canal_transit,
+            berthing, car_carrier_beam_wind, tanker_course_keeping, tanker_port_entry.
+        ship: a Ship (or anything load_ship takes) run instead of the scenario's ship;
+            None: the scenario's.
+        options: more arguments of ``mmgkit run`` (a list, or one string split as a shell
+            does): e.g. ["--statistics-from", "600"], ["--svg", "track.svg"].
+
+    Returns:
+        Result: indices = ``mmgkit run SCENARIO --json -`` (scenario, ship, end, duration_s,
+        events, min_under_keel_clearance_m, min_bank_clearance_m, course_keeping, ...; SI
+        units), history = the run's time history (its ``--csv`` columns).
+    """
+    if ship is not None:
+        ship = _ship(ship)
+    args = [_bundled(scenario, "scenarios")] + _options(options)
+    indices, raw, warnings, _ = _mmgkit.dispatch("run", args, ship)
+    _warn_run(warnings, ship, 3)
+    return Result(raw, indices, warnings)
+
+
+class BatchResult:
+    """The outcome of :func:`batch`; also indexable as a dict (``result["table"]``).
+
+    Attributes:
+        table: dict column -> values, the columns of ``results.csv`` in its order (run,
+            status, the parameters in the study's units, the outputs, warnings, error): a
+            column whose every value is a number (or empty) as a float64 NumPy array with NaN
+            where empty (``run`` as int64); ``status``, ``warnings``, ``error`` and text
+            outputs (an ``end`` reason) as lists of str.
+        summary: dict, ``summary.json`` (per output count, failed, mean, sd, min, p5 .. p95,
+            max; the exceedance probabilities with their 95 % intervals; the warnings).
+        output_dir: the folder (results.csv, summary.json, summary.txt, report.html, the
+            figures, journal/, series/).
+        text: the summary as the command prints it (summary.txt).
+    """
+
+    def __init__(self, output_dir, table, summary, text):
+        self.output_dir = output_dir
+        self.table = table
+        self.summary = summary
+        self.text = text
+
+    def __getitem__(self, key):
+        return getattr(self, key)
+
+    def __repr__(self):
+        runs = len(self.table.get("run", ()))
+        return "<mmgkit.BatchResult %s: %d runs>" % (self.output_dir, runs)
+
+
+_TEXT_COLUMNS = ("status", "warnings", "error")
+
+
+def _read_table(path):
+    import numpy as np
+    with open(path, newline="") as f:
+        rows = list(_csv.reader(f))
+    header, body = rows[0], rows[1:]
+    table = {}
+    for i, name in enumerate(header):
+        values = [r[i] if i < len(r) else "" for r in body]
+        if name == "run":
+            table[name] = np.array([int(v) for v in values], dtype=np.int64)
+            continue
+        if name not in _TEXT_COLUMNS:
+            try:
+                table[name] = np.array([float(v) if v != "" else np.nan for v in values],
+                                       dtype=np.float64)
+                continue
+            except ValueError:
+                pass
+        table[name] = values
+    return table
+
+
+def batch(study, output_dir, threads=0, fresh=False):
+    """Run a study (``mmgkit batch STUDY -o OUTPUT_DIR``, docs/batch.md): many runs of one
+    command or scenario with parameters varied, on a pool of threads in this process.
+
+    Args:
+        study: a study file (mmgkit-study/1).
+        output_dir: the output folder (created). A journal there lets an interrupted study
+            resume: the same call again does only the runs not yet done.
+        threads: worker threads (0: every core).
+        fresh: discard the runs a journal in output_dir already holds.
+
+    Returns:
+        BatchResult: table (results.csv as NumPy arrays and lists), summary (summary.json),
+        output_dir, text.
+
+    The command's summary text is returned (``text``), not printed; the two lines it writes on
+    standard error (the number of runs and threads; the time taken) are written there. Ctrl-C
+    finishes the runs in hand, writes the table of those and raises KeyboardInterrupt.
+    Batches run one at a time (a second thread's call waits). Raises InputError for a study
+    file it cannot read (file, line, field) or parameters the base run does not take,
+    UsageError for the arguments.
+    """
+    output_dir = _os.fspath(output_dir)
+    args = [_os.fspath(study), "-o", output_dir, "--threads", str(_operator.index(threads)),
+            "-q"]
+    if fresh:
+        args.append("--fresh")
+    status, text = _mmgkit.batch(args)
+    if status == 130:
+        raise KeyboardInterrupt("mmgkit batch interrupted; %s holds the runs done, the same "
+                                "call again resumes" % output_dir)
+    with open(_os.path.join(output_dir, "summary.json")) as f:
+        summary = _json.load(f)
+    return BatchResult(output_dir, _read_table(_os.path.join(output_dir, "results.csv")),
+                       summary, text)
 
 
 # --------------------------------------------------------------------------------------------

@@ -1,17 +1,10 @@
-// Conversions and the set-up of a run shared by the binding files.
+// Conversions shared by the binding files.
 #include "common.h"
 
 #include <pybind11/numpy.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <sstream>
-
-#include "mmgkit/database/input_error.h"
-#include "mmgkit/estimators/shallow_water.h"
-#include "mmgkit/simulate/engine.h"
-#include "mmgkit/simulate/imo.h"
 
 namespace fs = std::filesystem;
 
@@ -140,149 +133,12 @@ TimeHistory HistoryFromDict(const py::dict& d) {
 }
 
 std::string ResolveShip(const std::string& name, const std::vector<std::string>& dirs) {
-  if (fs::exists(name)) return name;
-  std::vector<fs::path> all(dirs.begin(), dirs.end());
-  all.push_back(MMGKIT_SOURCE_DATA_DIR);
-  all.push_back(MMGKIT_INSTALL_DATA_DIR);
-  for (const fs::path& dir : all) {
-    const fs::path p = dir / "ships" / (name + ".yaml");
-    if (fs::exists(p)) return p.string();
-  }
-  // The command line's message (apps/cli.cc ResolveBundled).
-  throw InputError(name, 0, 0, "", "no such ship file, and no bundled ship of that name");
-}
-
-int Side(const std::string& s, const char* argument) {
-  if (s == "starboard" || s == "stbd" || s == "s") return +1;
-  if (s == "port" || s == "p") return -1;
-  throw UsageError(std::string(argument) + " must be 'port' or 'starboard', got '" + s + "'");
-}
-
-double RudderOrder(double deg, const char* argument, double max_rudder) {
-  if (!(deg > 0))
-    throw UsageError(std::string(argument) + " must be a positive angle [deg] (got " +
-                     std::to_string(deg) + "); choose the side with its own argument");
-  if (deg * kDeg > max_rudder * (1 + 1e-9)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "%s %g deg exceeds the steering gear's limit of %g deg (particulars.rudder_max)",
-                  argument, deg, max_rudder / kDeg);
-    throw UsageError(buf);
-  }
-  return deg * kDeg;
-}
-
-// apps/cli.cc Prepare without the scale, current, wind and waves: the same library calls in
-// the same order, so that a run gives the command line's numbers.
-Setup Prepare(const ShipFile& file, const RunOptions& o) {
-  Setup s;
-  s.file = file;
-  const Particulars& p = s.file.ship.particulars;
-  if (o.depth) {
-    const double h = *o.depth;
-    if (!(h > 0) || !std::isfinite(h)) throw UsageError("depth must be a positive number of m");
-    s.environment.depth_factors = ShallowWaterTable(p);
-    if (!(p.d / h <= s.environment.depth_factors.max_d_over_h())) {
-      std::ostringstream os;
-      os << "depth " << h << " m is less than 1.01 times the draught " << p.d
-         << " m: the ship would be aground (the shallow-water factors end at h/d = 1.0101)";
-      throw UsageError(os.str());
+  if (!fs::exists(name))
+    for (const std::string& dir : dirs) {
+      const fs::path p = fs::path(dir) / "ships" / (name + ".yaml");
+      if (fs::exists(p)) return p.string();
     }
-    s.environment.depth = h;
-  }
-  s.model.emplace(s.file.ship, s.environment);
-
-  app::RunContext& c = s.context;
-  c.ship = s.file.name;
-  c.ship_path = s.file.path;
-  c.warnings = s.file.warnings;
-  c.L = p.L_pp;
-  c.B = p.B;
-  c.d = p.d;
-  c.displacement = p.displacement;
-  c.scale = s.file.scale;
-  c.max_rudder = p.rudder_max;
-  c.approach_speed = s.file.approach_speed;
-  if (o.speed) {
-    c.approach_speed = *o.speed;
-    if (!(c.approach_speed > 0) || !std::isfinite(c.approach_speed))
-      throw UsageError("speed must be positive [m/s]");
-  }
-  if (o.rps && !(*o.rps >= 0 && std::isfinite(*o.rps)))
-    throw UsageError("propeller revolutions must be >= 0");
-  const app::Revolutions n = app::ApproachRevolutions(s.file, *s.model, c.approach_speed, o.rps);
-  c.n = n.n;
-  c.n_source = n.source;
-  int estimated = 0;
-  for (const auto& [key, source] : s.file.sources) estimated += source.rfind("estimated", 0) == 0;
-  c.imo = SimulationConditions(c.approach_speed, s.file.approach_speed,
-                               "the ship file's approach speed, taken as the test speed",
-                               s.file.loading_condition, estimated > 0);
-  c.imo.froude_scale = s.file.scale;
-  c.depth = s.environment.depth;
-  if (std::isfinite(c.depth)) {
-    // IMO MSC/Circ.1053: deep water is at least four times the mean draught.
-    const double h_d = c.depth / p.d;
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "water depth %.4g m, h/d = %.3g (deep water: h/d >= 4, "
-                  "MSC/Circ.1053)",
-                  c.depth, h_d);
-    c.imo.items[0] = {"deep unrestricted water", true, h_d >= 4, buf};
-    ShallowWaterInput in{p.L_pp, p.B, p.d, p.displacement / (p.L_pp * p.B * p.d), c.depth};
-    for (const std::string& w : ShallowWaterCorrections(in).warnings)
-      c.warnings.push_back("shallow water: " + w);
-  }
-  c.dt = o.dt ? *o.dt : DefaultTimeStep(*s.model, c.approach_speed);
-  if (!(c.dt > 0) || !std::isfinite(c.dt)) throw UsageError("dt must be positive [s]");
-  // The shaft: the ship file's engine, none, or one sized from the approach (85 % MCR).
-  Ship<double>& ship = s.file.ship;
-  if (o.engine == "fixed") {
-    ship.engine.reset();
-  } else if (!o.engine.empty()) {
-    const std::optional<EngineType> type = ParseEngineType(o.engine);
-    if (!type)
-      throw UsageError(
-          "engine must be 'fixed', 'slow_speed_diesel', 'medium_speed_diesel', "
-          "'steam_turbine' or 'electric', got '" +
-          o.engine + "'");
-    if (!ship.torque_given)
-      throw UsageError(
-          "an engine needs the propeller's torque: the ship file has no propeller_torque "
-          "section (K_Q)");
-    State<double> x = State<double>::Zero();
-    x[kU] = c.approach_speed;
-    const double torque = s.model->PropellerLoad(x, Controls{0, c.n}).torque;
-    ship.engine = EngineForApproach(*type, 2 * kPi * c.n * torque, c.n);
-    for (const char* key : {"engine.rated_power", "engine.rated_revolutions", "engine.gear_ratio",
-                            "engine.shaft_inertia"})
-      s.file.sources[key] =
-          "assumed: sized from the approach (85 % MCR, EngineForApproach, docs/engines.md)";
-  }
-  s.model.emplace(ship, s.environment);
-  if (s.model->engine_driven()) {
-    const EngineParameters& e = *ship.engine;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "%s, %.4g MW at %.4g rpm%s", EngineTypeName(e.type),
-                  e.rated_power / 1e6, e.rated_n * 60,
-                  o.engine.empty() ? " (the ship file's)" : " (sized from the approach: 85 % MCR)");
-    c.shaft = buf;
-    c.rated_n = e.rated_n;
-  } else if (ship.engine) {
-    c.shaft = "revolutions held at the order (the ship file's engine needs propeller_torque)";
-  }
-  s.approach = {c.approach_speed, c.n, 0};
-  s.integration.dt = c.dt;
-  return s;
-}
-
-py::dict RunIndices(const app::Run& run, double L, const app::RunContext* context) {
-  nlohmann::json j = app::RunJson(run, L);
-  j["mmgkit_version"] = MMGKIT_VERSION;
-  if (context) j["conditions"] = app::ContextJson(*context);
-  j["imo_conditions"] =
-      app::ImoConditionsJson(context ? context->imo : app::MeasuredRunConditions());
-  return ToPython(j).cast<py::dict>();
+  return app::cli::ResolveShip(name);
 }
 
 }  // namespace mmgkit::python

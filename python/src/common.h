@@ -1,6 +1,5 @@
-// What the binding files share: the Register functions of module.cc, the conversions between
-// library types and Python objects, and the set-up of a run (the command line's Prepare, from
-// keyword arguments instead of options).
+// What the binding files share: the Register functions of module.cc and the conversions between
+// library types and Python objects.
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -10,11 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mmgkit/app/report.h"
-#include "mmgkit/database/ship_file.h"
-#include "mmgkit/simulate/environment.h"
-#include "mmgkit/simulate/model.h"
-#include "mmgkit/simulate/simulation.h"
+#include "cli.h"
 #include "mmgkit/simulate/time_history.h"
 
 namespace mmgkit::python {
@@ -27,15 +22,13 @@ inline constexpr double kDeg = kPi / 180;
 void RegisterErrors(py::module_& m);
 void RegisterShip(py::module_& m);
 void RegisterManoeuvres(py::module_& m);
+void RegisterBatch(py::module_& m);
 void RegisterLogs(py::module_& m);
 void RegisterIdentify(py::module_& m);
 
-// A call the arguments make impossible (a side that is neither port nor starboard, a rudder
-// beyond the gear's limit): mmgkit.UsageError, a ValueError.
-class UsageError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+// A call the arguments make impossible: the command line's usage error, mmgkit.UsageError (a
+// ValueError) in Python, as are boost::program_options' errors (an unknown option, ...).
+using app::cli::UsageError;
 
 // nlohmann::json to dict / list / float / int / str / bool / None.
 py::object ToPython(const nlohmann::json& j);
@@ -47,39 +40,8 @@ py::dict HistoryToDict(const TimeHistory& th);
 // u_m_s, v_m_s, r_deg_s and delta_deg required, the other columns optional.
 TimeHistory HistoryFromDict(const py::dict& d);
 
-// A ship file or a bundled ship name (ships/NAME.yaml in `dirs`, then the source tree's data
-// folder, then the configured install prefix's), as apps/cli.cc ResolveShip.
+// A ship file or a bundled ship name: ships/NAME.yaml in `dirs` (mmgkit.data_dirs()), then as
+// the command line looks it up (apps/cli.h ResolveShip).
 std::string ResolveShip(const std::string& name, const std::vector<std::string>& dirs);
-
-// "starboard" / "port" (and the command line's abbreviations) as +1 / -1.
-int Side(const std::string& s, const char* argument);
-
-// The conditions of a run, as keyword arguments give them (SI units).
-struct RunOptions {
-  std::optional<double> speed;  // approach speed [m/s]; none: the ship file's
-  std::optional<double> rps;    // propeller revolutions [1/s]; none: ApproachRevolutions
-  std::optional<double> depth;  // uniform water depth [m]; none: deep water
-  std::optional<double> dt;     // RK4 step [s]; none: DefaultTimeStep
-  std::string engine;           // "" the ship file's, "fixed", or an EngineType name
-};
-
-// The ship, its model and the approach: the part of apps/cli.cc Prepare the Python API offers
-// (no scale, current, wind or waves).
-struct Setup {
-  ShipFile file;
-  Environment environment;
-  std::optional<MmgModel<double>> model;
-  app::RunContext context;
-  Approach approach;
-  Integration integration;
-};
-Setup Prepare(const ShipFile& file, const RunOptions& options);
-
-// A rudder angle [deg] as an order [rad]: positive and within the gear's limit (UsageError).
-double RudderOrder(double deg, const char* argument, double max_rudder);
-
-// The JSON the command line writes for a run (--json), as a dict: RunJson with the version,
-// the conditions and the IMO conditions; with `context` null, a measured run's.
-py::dict RunIndices(const app::Run& run, double L, const app::RunContext* context);
 
 }  // namespace mmgkit::python

@@ -1,9 +1,11 @@
 // The library's exceptions as Python ones with the same message: mmgkit.Error and below it
 // InputError (also a ValueError; with file, line, column, field), UsageError (a ValueError) and
-// SimulationError (a RuntimeError). std::invalid_argument stays pybind11's ValueError, other
-// std::runtime_errors its RuntimeError.
+// SimulationError (a RuntimeError); the command line's usage errors (apps/cli.h UsageError,
+// boost::program_options' errors, an unknown command) are UsageErrors. std::invalid_argument
+// stays pybind11's ValueError, other std::runtime_errors its RuntimeError.
 #include <Python.h>
 
+#include "commands.h"
 #include "common.h"
 #include "mmgkit/database/input_error.h"
 
@@ -51,6 +53,12 @@ void RegisterErrors(py::module_& m) {
       instance.attr("message") = e.message();
       PyErr_SetObject(input_error, instance.ptr());
     } catch (const UsageError& e) {
+      PyErr_SetString(usage_error, e.what());
+    } catch (const boost::program_options::error& e) {
+      // An option the command does not take, a value that is not a number, ...: the
+      // command line's usage errors too (exit status 2).
+      PyErr_SetString(usage_error, e.what());
+    } catch (const app::cli::UnknownCommand& e) {
       PyErr_SetString(usage_error, e.what());
     } catch (const SimulationError& e) {
       PyErr_SetString(simulation_error, e.what());

@@ -15,6 +15,14 @@ namespace fs = std::filesystem;
 namespace mmgkit::python {
 namespace {
 
+// The JSON of `mmgkit analyze --json` (apps/cli.cc WriteRunOutputs of a measured run).
+py::dict RunIndices(const app::Run& run, double L) {
+  nlohmann::json j = app::RunJson(run, L);
+  j["mmgkit_version"] = MMGKIT_VERSION;
+  j["imo_conditions"] = app::ImoConditionsJson(app::MeasuredRunConditions());
+  return ToPython(j).cast<py::dict>();
+}
+
 // apps/main.cc Analyze after its option parsing: turn or zig-zag by the rudder trace (or as
 // `type` says), with the caveat of a run that is no standard manoeuvre, under the conditions of
 // a measured run.
@@ -44,7 +52,7 @@ py::dict Analyze(const TimeHistory& given, double L, const std::string& type,
     if (!caveat.empty())
       run.notes.push_back(caveat + "; its indices are not those of the standard manoeuvre");
   }
-  return RunIndices(run, L, nullptr);
+  return RunIndices(run, L);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ PYBIND11_MODULE(_mmgkit, m) {
   RegisterErrors(m);
   RegisterShip(m);
   RegisterManoeuvres(m);
+  RegisterBatch(m);
   RegisterLogs(m);
   RegisterIdentify(m);
 }

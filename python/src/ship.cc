@@ -31,20 +31,18 @@ const char* ConstraintText(Constraint c) {
   return "";
 }
 
+// The command line's estimation options (apps/cli.h EstimationOptions, EstimateOptionsFrom: the
+// same names, checks and messages).
 EstimateOptions Options(const std::string& hull, const std::string& added_mass,
                         const std::string& friction, const std::string& residual,
                         const std::string& wake, const std::string& epsilon,
                         bool allow_extrapolation, double model_scale) {
-  EstimateOptions o;
-  o.hull = hull;
-  o.added_mass = added_mass;
-  if (friction != "schoenherr" && friction != "ittc1957")
-    throw UsageError("friction must be 'schoenherr' or 'ittc1957', got '" + friction + "'");
-  o.friction = friction == "ittc1957" ? FrictionLine::kIttc1957 : FrictionLine::kSchoenherr;
-  o.residual = residual;
-  o.wake = wake;
-  o.epsilon = epsilon;
-  o.allow_extrapolation = allow_extrapolation;
+  std::vector<std::string> args = {"--hull",     hull, "--added-mass", added_mass,
+                                   "--friction", friction, "--residual", residual,
+                                   "--wake",     wake, "--epsilon",    epsilon};
+  if (allow_extrapolation) args.push_back("--allow-extrapolation");
+  EstimateOptions o = app::cli::EstimateOptionsFrom(
+      app::cli::Parse(args, app::cli::EstimationOptions(), nullptr));
   o.model_scale = model_scale;
   return o;
 }

@@ -159,7 +159,51 @@ def test_analyze_a_result_gives_its_indices(turn35):
 def test_usage_errors(kvlcc2):
     with pytest.raises(mmgkit.UsageError, match="steering gear's limit"):
         mmgkit.turning(kvlcc2, rudder_deg=50)
-    with pytest.raises(ValueError, match="'port' or 'starboard'"):
+    with pytest.raises(ValueError, match="port or starboard"):
         mmgkit.turning(kvlcc2, side="left")
     with pytest.raises(ValueError, match="aground"):
         mmgkit.turning(kvlcc2, depth=10)
+
+
+def test_wind_current_and_waves_equal_the_cli(cli):
+    # The bundled car carrier (data/ships/pcc.yaml, with a wind section, no drift table) in a
+    # beam wind with gusts, a current and an irregular sea; expected: the command line with the
+    # same options (the keywords are those options: m/s, deg from north, seed), so EXACT.
+    pcc = mmgkit.load_ship("pcc", warn=False)
+    expected = cli.json("turn", "pcc", "--wind", "15", "--wind-from", "90", "--gusts", "api",
+                        "--current", "0.5m/s", "--current-from", "45", "--wave-height", "2",
+                        "--wave-period", "8", "--wave-spectrum", "jonswap", "--seed", "7",
+                        "--heading-change", "180")
+    with pytest.warns(UserWarning, match="wave drift coefficients estimated"):
+        got = mmgkit.turning(pcc, wind=15, wind_from_deg=90, gusts="api", current=0.5,
+                             current_from_deg=45, wave_height=2, wave_period=8,
+                             wave_spectrum="jonswap", seed=7, heading_change_deg=180)
+    assert "approach in the wind and waves" in got.indices["conditions"]["disturbance"]
+    assert_same(got.indices, expected)
+
+
+def test_scale_engine_and_options_equal_the_cli(kvlcc2, cli, tmp_path):
+    # The 1:45.714 model (SIMMAN's) at the full-scale 15.5 kn with a diesel sized from the
+    # approach; expected: `mmgkit zigzag kvlcc2 --scale 45.714 --speed 15.5 --engine ...`.
+    expected = cli.json("zigzag", "kvlcc2", "--scale", "45.714", "--speed", "15.5", "--engine",
+                        "slow_speed_diesel", "--reversals", "2")
+    svg = tmp_path / "zz.svg"
+    got = mmgkit.zigzag(kvlcc2, scale=45.714, speed=15.5 * 1852 / 3600,
+                        engine="slow_speed_diesel", options=["--svg", str(svg)], reversals=2)
+    assert_same(got.indices, expected)
+    assert got.indices["conditions"]["ship"].endswith("(model 1:45.714)")
+    assert svg.stat().st_size > 1000  # options: any other argument of the command
+    with pytest.raises(mmgkit.UsageError, match="unrecognised option '--bogus'"):
+        mmgkit.zigzag(kvlcc2, options=["--bogus"])
+    with pytest.raises(TypeError, match="unexpected keyword argument 'windy'"):
+        mmgkit.zigzag(kvlcc2, windy=3)
+    with pytest.raises(mmgkit.UsageError, match="no such option"):
+        mmgkit.turning(kvlcc2, pull_out=True, pull_out_duration=100)
+
+
+def test_speed_in_m_s_is_the_cli_knots_exactly(kvlcc2):
+    # --speed is in knots; the m/s given is sent as the knots that give back the same double
+    # (q * 1852 / 3600 == speed), so the approach speed in the JSON is the one given, exactly.
+    for speed in (7.0, 14 * 1852 / 3600, 6.123456789):
+        got = mmgkit.stop(kvlcc2, speed=speed).indices["conditions"]["approach_speed_m_s"]
+        assert got == speed
