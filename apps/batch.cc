@@ -485,6 +485,12 @@ StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
   } catch (const std::exception& e) {
     row.error = e.what();
   }
+  // The warnings the command puts in its summary (a scenario's, a run's conditions) count too.
+  for (const nlohmann::json* list :
+       {At(capture.summary, "warnings"), At(capture.summary, "conditions.warnings")})
+    if (list && list->is_array())
+      for (const nlohmann::json& w : *list)
+        if (w.is_string()) capture.warnings.push_back(w.get<std::string>());
   std::sort(capture.warnings.begin(), capture.warnings.end());
   capture.warnings.erase(std::unique(capture.warnings.begin(), capture.warnings.end()),
                          capture.warnings.end());

@@ -26,8 +26,8 @@ struct StudyRow {
     std::string text;
   };
   std::vector<Value> outputs;
-  std::string warnings;  // the run's warnings, joined by " | "
-  std::string error;     // why a failed run failed
+  std::string warnings;            // the run's warnings, joined by " | "
+  std::string error;               // why a failed run failed
   bool simulation_failed = false;  // it diverged (not an input the base rejects); not in the CSV
 };
 
@@ -59,8 +59,7 @@ class StudyRunner {
   const Study& study() const { return study_; }
 
  private:
-  StudyRow RunPrepared(long run, const std::vector<double>& values,
-                       nlohmann::json* summary) const;
+  StudyRow RunPrepared(long run, const std::vector<double>& values, nlohmann::json* summary) const;
   Study study_;
   std::string series_dir_;
   std::string scenario_text_;             // the base scenario file's text (scenario studies)

@@ -243,8 +243,17 @@ int BatchCommand(const std::vector<std::string>& args) {
     }
 
     // Ctrl-C (SIGINT) or SIGTERM: finish the runs in hand, keep the journal, say how to resume.
-    std::signal(SIGINT, OnInterrupt);
-    std::signal(SIGTERM, OnInterrupt);
+    // The handlers before are put back at the end (a program that runs several studies).
+    g_interrupted = 0;
+    const auto old_int = std::signal(SIGINT, OnInterrupt);
+    const auto old_term = std::signal(SIGTERM, OnInterrupt);
+    struct RestoreSignals {
+      void (*i)(int), (*t)(int);
+      ~RestoreSignals() {
+        std::signal(SIGINT, i);
+        std::signal(SIGTERM, t);
+      }
+    } restore{old_int, old_term};
     std::atomic<long> done{0};
     std::atomic<bool> stop{false}, finished{false};
     const auto start = std::chrono::steady_clock::now();

@@ -46,9 +46,11 @@ struct Capture {
   // The ship the command runs instead of reading its SHIP argument (a ship built or changed in
   // memory; the argument then only names it in messages).
   const ShipFile* ship = nullptr;
-  // With keep_history, the time history of the command's run (WriteRunOutputs; a scenario's).
+  // With keep_history, the time history of the command's run (WriteRunOutputs; a scenario's),
+  // and of each of its runs where it makes several (pullout: starboard, then port).
   bool keep_history = false;
   std::optional<TimeHistory> history;
+  std::vector<TimeHistory> histories;
   Capture();
   ~Capture();
   Capture(const Capture&) = delete;

@@ -131,6 +131,7 @@ int PullOutCommand(const std::vector<std::string>& args) {
     turn.side = i == 0 ? +1 : -1;
     const TimeHistory th = SimulateTurningCircle(*s.model, s.approach, turn, s.integration);
     side[i] = AnalyzePullOut(th, L);
+    if (Capture* c = CurrentCapture(); c && c->keep_history) c->histories.push_back(th);
     const char* name = i == 0 ? "starboard" : "port";
     j[name] = {{"residual_r_prime", side[i].residual_r_prime.value_or(NAN)},
                {"stable", side[i].stable},
@@ -153,10 +154,7 @@ int PullOutCommand(const std::vector<std::string>& args) {
                        : "course-unstable: residual rates remain")
        << "\n";
   OutputSet out;
-  const bool to_stdout = vm.count("json") && vm["json"].as<std::string>() == "-";
-  if (vm.count("json")) out.Add(vm["json"].as<std::string>(), Dump(j));
-  if (!to_stdout) std::cout << text.str();
-  out.Commit();
+  CommitWithSummary(vm, out, j, text.str());
   return 0;
 }
 

@@ -391,7 +391,7 @@ def pull_out(ship, rudder_deg=35.0, *, duration=None, options=None, **conditions
     ship = _ship(ship)
     args = [_ship_argument(ship)] + _arguments(conditions, options, rudder=rudder_deg,
                                                duration=duration)
-    indices, stbd, port, warnings = _mmgkit.pull_out(args, ship)
+    indices, (stbd, port), warnings, _ = _mmgkit.dispatch("pullout", args, ship)
     _warn_run(warnings, ship, 3)
     return indices, Result(stbd, None, warnings), Result(port, None, warnings)
 
