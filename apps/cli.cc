@@ -774,3 +774,54 @@ double RudderOrder(const po::variables_map& vm, const char* option, const char* 
 }
 
 }  // namespace mmgkit::app::cli
+
+namespace mmgkit::app::cli {
+
+void CheckFitNames(const Ship<double>& ship, const std::vector<std::string>& names,
+                   const char* option) {
+  const std::string o = option;
+  if (names.empty()) throw UsageError(o + " needs at least one coefficient name");
+  const std::vector<std::string> known = CoefficientNames(ship);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (std::find(names.begin() + i + 1, names.end(), names[i]) != names.end())
+      throw UsageError(o + " names " + names[i] + " twice");
+    if (std::find(known.begin(), known.end(), names[i]) == known.end()) {
+      std::string all;
+      for (const std::string& k : known) all += (all.empty() ? "" : ", ") + k;
+      throw UsageError(o + ": unknown coefficient '" + names[i] + "'; known: " + all);
+    }
+  }
+}
+
+ShipFile FittedShip(const ShipFile& ship, const FitResult& fit, const std::string& what,
+                    const std::string& unusable_note) {
+  ShipFile out = ship;
+  out.ship = ApplyFit(ship.ship, fit);
+  for (std::size_t k = 0; k < fit.names.size(); ++k) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (std error %.3g; fit ", fit.std_errors[k]);
+    out.sources[fit.names[k]] = "identified from " + what + buf + fit.Status() +
+                                (fit.usable() ? ")" : ", " + unusable_note + ")");
+  }
+  // The fit's covariance, so that `turn --uncertainty` can propagate it (determined ones only).
+  CoefficientUncertainty u;
+  u.source = "identified from " + what + " (covariance of the fit, " + fit.Status() + ")";
+  std::vector<std::size_t> kept;
+  for (std::size_t k = 0; k < fit.names.size(); ++k)
+    if (std::isfinite(fit.std_errors[k]) && fit.std_errors[k] > 0) kept.push_back(k);
+  if (!kept.empty()) {
+    u.correlation.resize(kept.size(), kept.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      u.names.push_back(fit.names[kept[i]]);
+      u.std_errors.push_back(fit.std_errors[kept[i]]);
+      for (std::size_t j = 0; j < kept.size(); ++j)
+        u.correlation(i, j) =  // symmetric to the last bit (the reader checks it exactly)
+            i == j ? 1.0
+                   : 0.5 * (fit.correlation(kept[i], kept[j]) + fit.correlation(kept[j], kept[i]));
+    }
+    out.uncertainty = u;
+  }
+  return out;
+}
+
+}  // namespace mmgkit::app::cli

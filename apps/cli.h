@@ -16,6 +16,7 @@
 #include "mmgkit/app/report.h"
 #include "mmgkit/database/ship_file.h"
 #include "mmgkit/estimators/estimate.h"
+#include "mmgkit/identify/captive.h"
 #include "mmgkit/simulate/simulation.h"
 
 namespace mmgkit::app::cli {
@@ -100,6 +101,15 @@ std::string Dump(const nlohmann::json& j);
 void CommitWithSummary(const po::variables_map& vm, OutputSet& out, const nlohmann::json& j,
                        const std::string& text);
 int Side(const std::string& s, const char* option);
+// Coefficient names to fit: at least one, none twice, each one the ship has; else a UsageError
+// that names `option` ("--fit") and lists the known names.
+void CheckFitNames(const Ship<double>& ship, const std::vector<std::string>& names,
+                   const char* option);
+// The ship with a fit's values, each source saying where it was identified (`what`), with its
+// standard error and the fit's status (`unusable_note` where the fit is not usable), and the
+// fit's covariance as the uncertainty section (determined coefficients only).
+ShipFile FittedShip(const ShipFile& ship, const FitResult& fit, const std::string& what,
+                    const std::string& unusable_note);
 
 // The ship, its model and the approach condition, from the common options.
 struct Setup {

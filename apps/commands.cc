@@ -406,17 +406,8 @@ int SensitivityCommand(const std::vector<std::string>& args) {
 
 // --fit NAMES, each checked against the ship's coefficients (a usage error otherwise).
 std::vector<std::string> FitNames(const Ship<double>& ship, const std::string& list) {
-  const std::vector<std::string> names = SplitNames(list), known = CoefficientNames(ship);
-  if (names.empty()) throw UsageError("--fit needs at least one coefficient name");
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (std::find(names.begin() + i + 1, names.end(), names[i]) != names.end())
-      throw UsageError("--fit names " + names[i] + " twice");
-  for (const std::string& n : names)
-    if (std::find(known.begin(), known.end(), n) == known.end()) {
-      std::string all;
-      for (const std::string& k : known) all += (all.empty() ? "" : ", ") + k;
-      throw UsageError("--fit: unknown coefficient '" + n + "'; known: " + all);
-    }
+  const std::vector<std::string> names = SplitNames(list);
+  CheckFitNames(ship, names, "--fit");
   return names;
 }
 
@@ -471,32 +462,7 @@ void RequireUsable(const FitResult& fit, const po::variables_map& vm) {
 // error; `scale` undoes the Froude scaling the fit ran at.
 void WriteFittedShip(const std::string& path, const ShipFile& ship, const FitResult& fit,
                      const std::string& what, double scale) {
-  ShipFile out = ship;
-  out.ship = ApplyFit(ship.ship, fit);
-  for (std::size_t k = 0; k < fit.names.size(); ++k) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " (std error %.3g; fit ", fit.std_errors[k]);
-    out.sources[fit.names[k]] = "identified from " + what + buf + fit.Status() +
-                                (fit.usable() ? ")" : ", accepted with --accept-unconverged)");
-  }
-  // The fit's covariance, so that `turn --uncertainty` can propagate it (determined ones only).
-  CoefficientUncertainty u;
-  u.source = "identified from " + what + " (covariance of the fit, " + fit.Status() + ")";
-  std::vector<int> kept;
-  for (std::size_t k = 0; k < fit.names.size(); ++k)
-    if (std::isfinite(fit.std_errors[k]) && fit.std_errors[k] > 0) kept.push_back(k);
-  if (!kept.empty()) {
-    u.correlation.resize(kept.size(), kept.size());
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      u.names.push_back(fit.names[kept[i]]);
-      u.std_errors.push_back(fit.std_errors[kept[i]]);
-      for (std::size_t j = 0; j < kept.size(); ++j)
-        u.correlation(i, j) =  // symmetric to the last bit (the reader checks it exactly)
-            i == j ? 1.0
-                   : 0.5 * (fit.correlation(kept[i], kept[j]) + fit.correlation(kept[j], kept[i]));
-    }
-    out.uncertainty = u;
-  }
+  ShipFile out = FittedShip(ship, fit, what, "accepted with --accept-unconverged");
   if (scale != 1) FroudeScale(out, 1 / scale);
   std::ostringstream os;
   WriteShipFile(os, out);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cli.h"
 #include "common.h"
 #include "mmgkit/database/captive_data.h"
 #include "mmgkit/identify/captive.h"
@@ -14,53 +15,6 @@
 
 namespace mmgkit::python {
 namespace {
-
-// apps/main.cc FitNames: at least one name, none twice, each one the ship has.
-void CheckFitNames(const Ship<double>& ship, const std::vector<std::string>& names) {
-  if (names.empty()) throw UsageError("fit needs at least one coefficient name");
-  const std::vector<std::string> known = CoefficientNames(ship);
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (std::find(names.begin() + i + 1, names.end(), names[i]) != names.end())
-      throw UsageError("fit names " + names[i] + " twice");
-    if (std::find(known.begin(), known.end(), names[i]) == known.end()) {
-      std::string all;
-      for (const std::string& k : known) all += (all.empty() ? "" : ", ") + k;
-      throw UsageError("fit: unknown coefficient '" + names[i] + "'; known: " + all);
-    }
-  }
-}
-
-// The fitted ship as apps/main.cc WriteFittedShip makes it before writing: the values, each
-// source saying where it was identified, and the fit's covariance as the uncertainty section
-// (determined coefficients only).
-ShipFile FittedShip(const ShipFile& ship, const FitResult& fit, const std::string& what) {
-  ShipFile out = ship;
-  out.ship = ApplyFit(ship.ship, fit);
-  for (std::size_t k = 0; k < fit.names.size(); ++k) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " (std error %.3g; fit ", fit.std_errors[k]);
-    out.sources[fit.names[k]] = "identified from " + what + buf + fit.Status() +
-                                (fit.usable() ? ")" : ", not usable as it stands)");
-  }
-  CoefficientUncertainty u;
-  u.source = "identified from " + what + " (covariance of the fit, " + fit.Status() + ")";
-  std::vector<std::size_t> kept;
-  for (std::size_t k = 0; k < fit.names.size(); ++k)
-    if (std::isfinite(fit.std_errors[k]) && fit.std_errors[k] > 0) kept.push_back(k);
-  if (!kept.empty()) {
-    u.correlation.resize(kept.size(), kept.size());
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      u.names.push_back(fit.names[kept[i]]);
-      u.std_errors.push_back(fit.std_errors[kept[i]]);
-      for (std::size_t j = 0; j < kept.size(); ++j)
-        u.correlation(i, j) =  // symmetric to the last bit (the reader checks it exactly)
-            i == j ? 1.0
-                   : 0.5 * (fit.correlation(kept[i], kept[j]) + fit.correlation(kept[j], kept[i]));
-    }
-    out.uncertainty = u;
-  }
-  return out;
-}
 
 py::dict FitDict(const FitResult& fit) {
   py::dict estimates;
@@ -104,7 +58,7 @@ py::tuple IdentifyTrials(const ShipFile& ship, const std::vector<TimeHistory>& l
                          double sigma_psi_deg, double sigma_r_deg_s, double sigma_uv,
                          int max_iterations, bool measured_wind) {
   if (logs.empty()) throw UsageError("logs needs at least one log");
-  CheckFitNames(ship.ship, names);
+  app::cli::CheckFitNames(ship.ship, names, "fit");
   TrialFitOptions o;
   o.segment_length = segment;
   if (dt) {
@@ -126,7 +80,8 @@ py::tuple IdentifyTrials(const ShipFile& ship, const std::vector<TimeHistory>& l
   {
     py::gil_scoped_release release;
     fit = FitTrials(ship.ship, logs, names, o);
-    fitted = FittedShip(ship, fit, what + ", free-running output error");
+    fitted = app::cli::FittedShip(ship, fit, what + ", free-running output error",
+                                  "not usable as it stands");
   }
   return py::make_tuple(std::move(fitted), FitDict(fit));
 }
@@ -139,7 +94,7 @@ py::tuple IdentifyCaptive(const ShipFile& given, const std::string& path,
   if (!(scale > 0) || !std::isfinite(scale)) throw UsageError("scale must be positive");
   ShipFile ship = given;
   if (scale != 1) FroudeScale(ship, scale);
-  CheckFitNames(ship.ship, names);
+  app::cli::CheckFitNames(ship.ship, names, "fit");
   CaptiveFitOptions o;
   o.use_rudder_forces = use_rudder_forces;
   o.max_iterations = max_iterations;
@@ -152,8 +107,9 @@ py::tuple IdentifyCaptive(const ShipFile& given, const std::string& path,
     const CaptiveData data = ReadCaptiveData(path, p.L_pp / p.d);
     for (const std::string& w : data.warnings) warnings.push_back(path + ": " + w);
     fit = FitCaptive(ship.ship, data, names, o);
-    fitted = FittedShip(
-        ship, fit, path + ", captive regression of " + std::to_string(data.rows.size()) + " rows");
+    fitted = app::cli::FittedShip(
+        ship, fit, path + ", captive regression of " + std::to_string(data.rows.size()) + " rows",
+        "not usable as it stands");
     if (scale != 1) FroudeScale(fitted, 1 / scale);
   }
   py::dict d = FitDict(fit);
