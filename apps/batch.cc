@@ -87,6 +87,9 @@ const OptionUnit kOptionUnits[] = {
     {"--dt", Dimension::kTime, "s"},
     {"--duration", Dimension::kTime, "s"},
     {"--hold", Dimension::kTime, "s"},
+    {"--statistics-from", Dimension::kTime, "s"},
+    {"--statistics-to", Dimension::kTime, "s"},
+    {"--counter", Dimension::kAngle, "deg"},
     {"--rpm", Dimension::kRevolutionRate, "rpm"},
     {"--rps", Dimension::kRevolutionRate, "1/s"},
 };
@@ -111,34 +114,42 @@ bool Forbidden(const std::string& option) {
   return names.count(option) > 0;
 }
 
-std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+// A CSV field, quoted where it must be (or always, `force`: a text output, so that "" is an
+// empty text and "12" a text, not a missing value or a number).
+std::string CsvField(const std::string& s, bool force = false) {
+  if (!force && s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
   return q + "\"";
 }
 
+// One CSV field read back, and whether it was quoted.
+struct CsvValue {
+  std::string text;
+  bool quoted = false;
+};
+
 // Splits one CSV line (quotes as CsvField writes them); nothing on an unterminated quote.
-std::optional<std::vector<std::string>> SplitCsv(const std::string& line) {
-  std::vector<std::string> out(1);
+std::optional<std::vector<CsvValue>> SplitCsv(const std::string& line) {
+  std::vector<CsvValue> out(1);
   bool quoted = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
       if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
+        out.back().text += '"';
         ++i;
       } else if (c == '"') {
         quoted = false;
       } else {
-        out.back() += c;
+        out.back().text += c;
       }
     } else if (c == '"') {
-      quoted = true;
+      quoted = out.back().quoted = true;
     } else if (c == ',') {
       out.emplace_back();
     } else {
-      out.back() += c;
+      out.back().text += c;
     }
   }
   if (quoted) return std::nullopt;
@@ -207,21 +218,31 @@ YAML::Node Field(YAML::Node root, const std::string& path, const Study& study,
 
 std::string ExactNumber(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+  // Whole numbers as integers: "1000000", never "1e+06" (an option such as --seed reads only
+  // digits). Below 2^53 every integer is exact.
+  if (v == std::floor(v) && std::abs(v) < 9007199254740992.0)
+    return std::to_string(static_cast<long long>(v));
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
 
-long StudyRunCount(const Study& s) {
-  long n = s.runs;
+namespace {
+long PointCount(const Study& s) {
+  long n = 1;
   for (const StudyParameter& p : s.parameters)
     if (!p.random()) n *= static_cast<long>(p.values.size());
   return n;
 }
+}  // namespace
+
+long StudyRunCount(const Study& s) { return s.runs * PointCount(s); }
 
 std::vector<double> StudyRunParameters(const Study& s, long run) {
   std::vector<double> out(s.parameters.size());
-  long point = run / s.runs;
+  // Draw-major: runs 0 .. points - 1 are the first draw at every point, and so on, so that the
+  // runs done of an interrupted study cover every point, and more runs keep the ones before.
+  long point = run % PointCount(s);
   // Mixed radix over the value parameters, the last one fastest.
   for (std::size_t k = s.parameters.size(); k-- > 0;) {
     const StudyParameter& p = s.parameters[k];
@@ -270,11 +291,13 @@ std::string StudyCsvHeader(const Study& s) {
 }
 
 std::string StudyCsvRow(const StudyRow& r) {
-  std::string line = std::to_string(r.run) + (r.ok ? ",ok" : ",failed");
+  std::string line = std::to_string(r.run) + (r.ok                  ? ",ok"
+                                              : r.simulation_failed ? ",diverged"
+                                                                    : ",failed");
   for (double v : r.parameters) line += "," + ExactNumber(v);
   for (const StudyRow::Value& v : r.outputs)
     line += "," + (!v.present  ? std::string()
-                   : v.is_text ? CsvField(v.text)
+                   : v.is_text ? CsvField(v.text, true)
                                : ExactNumber(v.number));
   return line + "," + CsvField(r.warnings) + "," + CsvField(r.error) + "\n";
 }
@@ -282,40 +305,60 @@ std::string StudyCsvRow(const StudyRow& r) {
 std::optional<StudyRow> ParseStudyCsvRow(const Study& s, const std::string& text) {
   std::string line = text;
   while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
-  const std::optional<std::vector<std::string>> f = SplitCsv(line);
+  const std::optional<std::vector<CsvValue>> f = SplitCsv(line);
   const std::size_t np = s.parameters.size(), no = s.outputs.size();
   if (!f || f->size() != 4 + np + no) return std::nullopt;
+  // A number that is the whole field (std::from_chars: no locale, no leading space).
+  const auto number = [](const std::string& t, auto& out) {
+    const char* end = t.data() + t.size();
+    const auto res = std::from_chars(t.data(), end, out);
+    return !t.empty() && res.ec == std::errc() && res.ptr == end;
+  };
   StudyRow r;
-  try {
-    std::size_t used = 0;
-    r.run = std::stol((*f)[0], &used);
-    if (used != (*f)[0].size()) return std::nullopt;
-    if ((*f)[1] != "ok" && (*f)[1] != "failed") return std::nullopt;
-    r.ok = (*f)[1] == "ok";
-    for (std::size_t k = 0; k < np; ++k) r.parameters.push_back(std::stod((*f)[2 + k]));
-    for (std::size_t k = 0; k < no; ++k) {
-      const std::string& t = (*f)[2 + np + k];
-      StudyRow::Value v;
-      if (!t.empty()) {
-        v.present = true;
-        const char* end = t.data() + t.size();
-        const auto res = std::from_chars(t.data(), end, v.number);
-        v.is_text = res.ec != std::errc() || res.ptr != end;
-        if (v.is_text) v.text = t;
-      }
-      r.outputs.push_back(v);
-    }
-  } catch (const std::exception&) {
-    return std::nullopt;
+  if (!number((*f)[0].text, r.run)) return std::nullopt;
+  const std::string& status = (*f)[1].text;
+  if (status != "ok" && status != "failed" && status != "diverged") return std::nullopt;
+  r.ok = status == "ok";
+  r.simulation_failed = status == "diverged";
+  for (std::size_t k = 0; k < np; ++k) {
+    double v = 0;
+    if (!number((*f)[2 + k].text, v)) return std::nullopt;
+    r.parameters.push_back(v);
   }
-  r.warnings = (*f)[2 + np + no];
-  r.error = (*f)[3 + np + no];
+  for (std::size_t k = 0; k < no; ++k) {
+    const CsvValue& t = (*f)[2 + np + k];
+    StudyRow::Value v;
+    if (t.quoted) {
+      v.present = v.is_text = true;
+      v.text = t.text;
+    } else if (!t.text.empty()) {
+      if (!number(t.text, v.number)) return std::nullopt;
+      v.present = true;
+    }
+    r.outputs.push_back(v);
+  }
+  r.warnings = (*f)[2 + np + no].text;
+  r.error = (*f)[3 + np + no].text;
   return r;
 }
 
 StudyRunner::StudyRunner(const Study& study, std::string series_dir)
     : study_(study), series_dir_(std::move(series_dir)) {
   const Study& s = study_;
+  // The commands that simulate and report through a capture; the others print, write files of
+  // their own or run studies themselves.
+  static const std::set<std::string> studied = {
+      "turn",  "zigzag",       "spiral",        "reverse-spiral", "pullout", "stop",
+      "coast", "speed-change", "course-change", "checkhelm",      "run"};
+  if (!studied.count(s.command[0])) {
+    std::string all;
+    for (const std::string& c : studied) all += (all.empty() ? "" : ", ") + c;
+    throw InputError(s.path, 0, 0, "command",
+                     "a study cannot run '" + s.command[0] + "'; it runs one of: " + all);
+  }
+  for (const std::string& w : s.command)
+    if (w == "--uncertainty" || w == "--help" || w == "-h")
+      throw InputError(s.path, 0, 0, "command", "a study cannot run " + w + " (it prints tables)");
   if (!s.scenario.empty()) {
     const std::string path = ResolveBundled(s.scenario, "scenarios", "scenario");
     study_.command[1] = path;
@@ -379,9 +422,20 @@ StudyRunner::StudyRunner(const Study& study, std::string series_dir)
   // Run 0 tells what the names mean: an unknown option, coefficient or field, or a value the
   // base does not accept, stops the study here instead of failing every run.
   nlohmann::json summary;
-  const StudyRow first = RunPrepared(0, StudyRunParameters(s, 0), &summary);
-  if (!first.ok && !first.simulation_failed)
-    throw InputError(s.path, 0, 0, "", "run 0 of the study fails: " + first.error);
+  const StudyRow first = RunPrepared(0, StudyRunParameters(s, 0), &summary, false);
+  if (!first.ok && !first.simulation_failed) {
+    // An option the command does not take is the parameter's line.
+    for (const StudyParameter& p : s.parameters)
+      if (first.error.find("'" + p.name + "'") != std::string::npos)
+        throw InputError(s.path, p.line, 0, p.name, "run 0 of the study fails: " + first.error);
+    std::string values;
+    for (std::size_t k = 0; k < s.parameters.size(); ++k)
+      values += (k ? ", " : "") + s.parameters[k].name + " = " + ExactNumber(first.parameters[k]) +
+                (s.parameters[k].unit.empty() ? "" : " " + s.parameters[k].unit);
+    throw InputError(s.path, 0, 0, "",
+                     "run 0 of the study" + (values.empty() ? "" : " (" + values + ")") +
+                         " fails: " + first.error);
+  }
   if (!first.ok) return;  // a run that diverged, say: the outputs cannot be checked on it
   for (std::size_t k = 0; k < s.outputs.size(); ++k)
     if (!At(summary, s.outputs[k])) {
@@ -393,15 +447,22 @@ StudyRunner::StudyRunner(const Study& study, std::string series_dir)
                        "'" + s.outputs[k] + "' is not in the run's summary (mmgkit " +
                            s.command[0] + " --json -); its values are: " + keys +
                            ", and the groups below them by path (imo.advance.value)");
+    } else if (const nlohmann::json* j = At(summary, s.outputs[k]);
+               j->is_object() || j->is_array()) {
+      throw InputError(s.path, s.output_lines[k], 0, "outputs",
+                       "'" + s.outputs[k] + "' is a group, not a value: give one of " +
+                           (j->is_object() ? "its keys (" + s.outputs[k] + "." +
+                                                 (j->empty() ? "..." : j->begin().key()) + ")"
+                                           : "its items by number (" + s.outputs[k] + ".0)"));
     }
 }
 
 StudyRow StudyRunner::Run(long run) const {
-  return RunPrepared(run, StudyRunParameters(study_, run), nullptr);
+  return RunPrepared(run, StudyRunParameters(study_, run), nullptr, true);
 }
 
 StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
-                                  nlohmann::json* summary) const {
+                                  nlohmann::json* summary, bool write_series) const {
   const Study& s = study_;
   StudyRow row;
   row.run = run;
@@ -417,8 +478,13 @@ StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
       const double v = values[k];
       if (p.name.rfind("--", 0) == 0) {
         const std::string text = ExactNumber(v * option_factor_[k]) + option_unit_[k];
-        auto it = std::find(args.begin(), args.end(), p.name);
-        if (it != args.end() && it + 1 != args.end())
+        // The base's own value, "--rudder 35" or "--rudder=35", is replaced.
+        auto it = std::find_if(args.begin(), args.end(), [&](const std::string& a) {
+          return a == p.name || a.rfind(p.name + "=", 0) == 0;
+        });
+        if (it != args.end() && *it != p.name)
+          *it = p.name + "=" + text;
+        else if (it != args.end() && it + 1 != args.end())
           *(it + 1) = text;
         else
           args.insert(args.end(), {p.name, text});
@@ -444,8 +510,8 @@ StudyRow StudyRunner::RunPrepared(long run, const std::vector<double>& values,
       capture.scenario_path = s.scenario;
       capture.scenario_text = out.c_str();
     }
-    if (std::find(s.time_series.begin(), s.time_series.end(), run) != s.time_series.end() &&
-        !series_dir_.empty()) {
+    if (write_series && !series_dir_.empty() &&
+        std::find(s.time_series.begin(), s.time_series.end(), run) != s.time_series.end()) {
       char name[64];
       std::snprintf(name, sizeof name, "/run-%06ld.csv", run);
       args.insert(args.end(), {"--csv", series_dir_ + name});
@@ -506,32 +572,45 @@ std::vector<StudyRow> RunStudyRuns(const StudyRunner& runner, const std::vector<
   threads = static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(1, runs.size())));
   std::vector<std::vector<StudyRow>> rows(threads);
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};  // one thread's error stops the others
   std::vector<std::string> errors(threads);
   const auto work = [&](int t) {
     std::FILE* journal = nullptr;
     if (!journal_prefix.empty()) {
       const std::string path = journal_prefix + "-" + std::to_string(t) + ".csv";
-      journal = std::fopen(path.c_str(), "a");
+      journal = std::fopen(path.c_str(), "a+");
       if (!journal) {
         errors[t] = "cannot open the journal " + path;
+        failed = true;
         return;
       }
+      // A line torn by a hard kill is ended, so that the next row starts a line of its own.
+      if (std::fseek(journal, -1, SEEK_END) == 0 && std::fgetc(journal) != '\n')
+        std::fputc('\n', journal);
+      std::fseek(journal, 0, SEEK_END);
     }
-    for (;;) {
-      if (stop.load()) break;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= runs.size()) break;
-      StudyRow r = runner.Run(runs[i]);
-      if (journal) {
-        const std::string line = StudyCsvRow(r);
-        if (std::fwrite(line.data(), 1, line.size(), journal) != line.size() ||
-            std::fflush(journal) != 0) {
-          errors[t] = "cannot write the journal (disk full?)";
-          break;
+    try {
+      for (;;) {
+        if (stop.load() || failed.load()) break;
+        const std::size_t i = next.fetch_add(1);
+        if (i >= runs.size()) break;
+        StudyRow r = runner.Run(runs[i]);
+        if (journal) {
+          const std::string line = StudyCsvRow(r);
+          if (std::fwrite(line.data(), 1, line.size(), journal) != line.size() ||
+              std::fflush(journal) != 0) {
+            errors[t] = "cannot write the journal " + journal_prefix + "-" + std::to_string(t) +
+                        ".csv (disk full?)";
+            failed = true;
+            break;
+          }
         }
+        rows[t].push_back(std::move(r));
+        done.fetch_add(1);
       }
-      rows[t].push_back(std::move(r));
-      done.fetch_add(1);
+    } catch (const std::exception& e) {  // out of memory, say: the study stops, and says why
+      errors[t] = e.what();
+      failed = true;
     }
     if (journal) std::fclose(journal);
   };

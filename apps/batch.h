@@ -28,7 +28,7 @@ struct StudyRow {
   std::vector<Value> outputs;
   std::string warnings;            // the run's warnings, joined by " | "
   std::string error;               // why a failed run failed
-  bool simulation_failed = false;  // it diverged (not an input the base rejects); not in the CSV
+  bool simulation_failed = false;  // it diverged (not an input the base rejects): "diverged"
 };
 
 // A number in the shortest text that reads back to the same double (std::to_chars).
@@ -40,8 +40,8 @@ std::string StudyCsvRow(const StudyRow& row);
 // A row read back from StudyCsvRow's text (a journal line); nothing if the line is torn.
 std::optional<StudyRow> ParseStudyCsvRow(const Study& study, const std::string& line);
 
-// The runs of a study: the value parameters' product (the first parameter varies slowest),
-// `runs` random draws at each point.
+// The runs of a study: `runs` random draws at each point of the value parameters' product (the
+// first parameter varies slowest), draw-major: run i is point i mod points, draw i / points.
 long StudyRunCount(const Study& study);
 // The parameter values of run `run`, the same whatever order or thread runs it: each random
 // parameter of each run draws from its own stream, seeded from (study seed, run, parameter).
@@ -59,7 +59,8 @@ class StudyRunner {
   const Study& study() const { return study_; }
 
  private:
-  StudyRow RunPrepared(long run, const std::vector<double>& values, nlohmann::json* summary) const;
+  StudyRow RunPrepared(long run, const std::vector<double>& values, nlohmann::json* summary,
+                       bool write_series) const;
   Study study_;
   std::string series_dir_;
   std::string scenario_text_;             // the base scenario file's text (scenario studies)

@@ -2,6 +2,8 @@
 // the ranks of `mpirun -n N mmgkit batch ...`, with a journal to resume from and one table.
 #include "batch_command.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -27,9 +30,13 @@ namespace {
 namespace fs = std::filesystem;
 
 volatile std::sig_atomic_t g_interrupted = 0;
+// The handlers before ours: a second Ctrl-C goes to them (the output cleanup, which removes
+// the temporaries of a commit in progress, then ends the process; the journal keeps the runs).
+void (*g_old_int)(int) = SIG_DFL;
+void (*g_old_term)(int) = SIG_DFL;
 extern "C" void OnInterrupt(int sig) {
   g_interrupted = 1;
-  std::signal(sig, SIG_DFL);  // a second Ctrl-C ends at once (the journal keeps what is done)
+  std::signal(sig, sig == SIGINT ? g_old_int : g_old_term);
 }
 
 // FNV-1a (64 bit) of the study and its base scenario: a resumed study must be the same.
@@ -41,6 +48,7 @@ std::uint64_t Fnv1a(const std::string& s, std::uint64_t h = 0xcbf29ce484222325ul
 // This process's place among MPI ranks: (0, 1) without mpirun.
 struct Ranks {
   int rank = 0, size = 1;
+  int local = 1;  // ranks on this node (they share its cores)
   bool mpi = false;
 };
 
@@ -58,10 +66,17 @@ Ranks StartMpi() {
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &r.size);
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  MPI_Comm_size(node, &r.local);
+  MPI_Comm_free(&node);
   r.mpi = true;
 #else
+  // Every rank would run the whole study into the same journals.
   if (LaunchedByMpirun())
-    Warn("this mmgkit was built without MPI (libopenmpi-dev): every rank runs the whole study");
+    throw UsageError(
+        "this mmgkit was built without MPI (install libopenmpi-dev and rebuild): under mpirun "
+        "every rank would run the whole study; run it without mpirun (threads)");
 #endif
   return r;
 }
@@ -70,6 +85,11 @@ Ranks StartMpi() {
 std::string GatherRows(const Ranks& r, const std::string& mine) {
 #ifdef MMGKIT_HAVE_MPI
   if (r.mpi) {
+    // MPI counts in int: a rank's rows beyond 2 GiB (about 10^7 rows) cannot be gathered.
+    if (mine.size() > static_cast<std::size_t>(std::numeric_limits<int>::max() / 2))
+      throw std::runtime_error(
+          "this rank's rows exceed 1 GiB: split the study or keep fewer "
+          "outputs");
     int n = static_cast<int>(mine.size());
     std::vector<int> sizes(static_cast<std::size_t>(r.size)), offsets(sizes.size());
     MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -80,6 +100,10 @@ std::string GatherRows(const Ranks& r, const std::string& mine) {
         offsets[i] = static_cast<int>(total);
         total += sizes[i];
       }
+      if (total > std::numeric_limits<int>::max())
+        throw std::runtime_error(
+            "the gathered rows exceed 2 GiB: split the study or keep fewer "
+            "outputs");
       all.resize(static_cast<std::size_t>(total));
     }
     MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0,
@@ -126,22 +150,25 @@ void StopMpi(const Ranks& r) {
   std::exit(status);
 }
 
-// The rows of every journal file in `dir` (a torn last line of an interrupted run is dropped;
-// a run in two journals is taken once).
+// The rows of every journal file in `dir`. A line torn by a hard kill, or a row whose
+// parameters are not its run's (a torn line joined to the next), is dropped and its run done
+// again; a run in two journals is taken once.
 std::map<long, StudyRow> ReadJournals(const Study& study, const std::string& dir) {
   std::map<long, StudyRow> rows;
   if (!fs::is_directory(dir)) return rows;
   const long total = StudyRunCount(study);
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".csv") continue;
+    if (entry.path().extension() != ".csv" || !entry.is_regular_file()) continue;
     std::ifstream in(entry.path());
+    if (!in) throw std::runtime_error("cannot read the journal " + entry.path().string());
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::size_t start = 0;
     while (start < text.size()) {
       const std::size_t end = text.find('\n', start);
       if (end == std::string::npos) break;  // torn: no end of line
       const std::optional<StudyRow> r = ParseStudyCsvRow(study, text.substr(start, end - start));
-      if (r && r->run >= 0 && r->run < total) rows.emplace(r->run, *r);
+      if (r && r->run >= 0 && r->run < total && r->parameters == StudyRunParameters(study, r->run))
+        rows.emplace(r->run, *r);
       start = end + 1;
     }
   }
@@ -191,7 +218,13 @@ int BatchCommand(const std::vector<std::string>& args) {
   const Ranks ranks = StartMpi();
   const bool lead = ranks.rank == 0;
   const std::string journal_dir = dir + "/journal", series_dir = dir + "/series";
-  std::string scenario_text;
+  int lock = -1;  // rank 0 holds the folder while the study runs
+  struct Unlock {
+    int& fd;
+    ~Unlock() {
+      if (fd >= 0) ::close(fd);
+    }
+  } unlock{lock};
   try {
     // Rank 0 checks the folder and the journal's study, then every rank goes on.
     if (lead) {
@@ -199,6 +232,11 @@ int BatchCommand(const std::vector<std::string>& args) {
         throw UsageError("-o " + dir + " exists and is not a folder");
       fs::create_directories(journal_dir);
       if (!study.time_series.empty()) fs::create_directories(series_dir);
+      // Two studies in one folder would write one journal: the second is refused.
+      lock = ::open((journal_dir + "/lock").c_str(), O_RDWR | O_CREAT, 0644);
+      if (lock < 0 || ::flock(lock, LOCK_EX | LOCK_NB) != 0)
+        throw UsageError("another mmgkit batch is running in " + dir +
+                         " (its journal is locked); wait for it, or give another -o folder");
     }
     Barrier(ranks);
     const StudyRunner runner(study, series_dir);
@@ -225,7 +263,8 @@ int BatchCommand(const std::vector<std::string>& args) {
                          " is of another study (or the study or its scenario file changed): "
                          "give another -o folder, or --fresh to discard it");
       if (vm.count("fresh") || !same)
-        for (const auto& e : fs::directory_iterator(journal_dir)) fs::remove(e.path());
+        for (const auto& e : fs::directory_iterator(journal_dir))
+          if (e.path().filename() != "lock") fs::remove_all(e.path());
       std::ofstream(identity_path) << identity_text << "\n";
     }
     Barrier(ranks);
@@ -236,24 +275,26 @@ int BatchCommand(const std::vector<std::string>& args) {
     if (lead) {
       std::fprintf(stderr, "%s: %ld runs", study.name.c_str(), total);
       if (!resumed.empty()) std::fprintf(stderr, ", %zu done before (resumed)", resumed.size());
-      std::fprintf(stderr, " on %d thread%s%s\n",
-                   threads ? threads : static_cast<int>(std::thread::hardware_concurrency()),
-                   threads == 1 ? "" : "s",
+      const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const int pool = threads ? threads : std::max(1, cores / ranks.local);
+      std::fprintf(stderr, " on %d thread%s%s\n", pool, pool == 1 ? "" : "s",
                    ranks.size > 1 ? (" x " + std::to_string(ranks.size) + " ranks").c_str() : "");
     }
 
     // Ctrl-C (SIGINT) or SIGTERM: finish the runs in hand, keep the journal, say how to resume.
     // The handlers before are put back at the end (a program that runs several studies).
+    // A signal the caller ignores (nohup) stays ignored.
     g_interrupted = 0;
-    const auto old_int = std::signal(SIGINT, OnInterrupt);
-    const auto old_term = std::signal(SIGTERM, OnInterrupt);
+    g_old_int = std::signal(SIGINT, OnInterrupt);
+    g_old_term = std::signal(SIGTERM, OnInterrupt);
+    if (g_old_int == SIG_IGN) std::signal(SIGINT, SIG_IGN);
+    if (g_old_term == SIG_IGN) std::signal(SIGTERM, SIG_IGN);
     struct RestoreSignals {
-      void (*i)(int), (*t)(int);
       ~RestoreSignals() {
-        std::signal(SIGINT, i);
-        std::signal(SIGTERM, t);
+        std::signal(SIGINT, g_old_int);
+        std::signal(SIGTERM, g_old_term);
       }
-    } restore{old_int, old_term};
+    } restore;
     std::atomic<long> done{0};
     std::atomic<bool> stop{false}, finished{false};
     const auto start = std::chrono::steady_clock::now();
@@ -276,9 +317,12 @@ int BatchCommand(const std::vector<std::string>& args) {
                      rate > 0 ? Duration(left * ranks.size / rate).c_str() : "?");
       }
     });
+    // Threads: every core of this node, shared by the ranks on it.
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int pool = threads ? threads : std::max(1, cores / ranks.local);
     std::vector<StudyRow> rows;
     try {
-      rows = RunStudyRuns(runner, mine, threads, journal_dir + "/rank" + std::to_string(ranks.rank),
+      rows = RunStudyRuns(runner, mine, pool, journal_dir + "/rank" + std::to_string(ranks.rank),
                           done, stop);
     } catch (...) {
       finished.store(true);
@@ -302,7 +346,8 @@ int BatchCommand(const std::vector<std::string>& args) {
         const std::size_t end = gathered.find('\n', start_line);
         const std::optional<StudyRow> r =
             ParseStudyCsvRow(study, gathered.substr(start_line, end - start_line));
-        if (r) all.emplace(r->run, *r);
+        if (!r) throw std::logic_error("a gathered row does not read back");
+        all.emplace(r->run, *r);
         start_line = end + 1;
       }
       std::vector<StudyRow> table;

@@ -1,6 +1,7 @@
 // The summary, figures and report of a finished study (batch.h).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -43,20 +44,32 @@ StudySummary SummariseStudy(const Study& study, const std::vector<StudyRow>& row
   StudySummary out;
   nlohmann::json& j = out.json;
   std::ostringstream text;
-  long failed = 0;
-  for (const StudyRow& r : rows) failed += !r.ok;
+  long failed = 0, diverged = 0;
+  for (const StudyRow& r : rows) {
+    failed += !r.ok;
+    diverged += r.simulation_failed;
+  }
   const long total = StudyRunCount(study);
   j["study"] = study.name;
   j["study_file"] = study.path;
   j["runs"] = total;
   j["runs_done"] = rows.size();
   j["runs_failed"] = failed;
+  j["runs_diverged"] = diverged;  // of the failed: the simulation diverged (not a rejected input)
   j["seed"] = study.seed;
+  j["unfinished"] = static_cast<long>(rows.size()) < total;
   text << study.name << ": " << rows.size() << " of " << total << " runs";
-  if (failed) text << ", " << failed << " failed (their errors in the table)";
+  if (failed)
+    text << ", " << failed << " failed (" << diverged << " diverged, " << failed - diverged
+         << " with an input the command refused; their errors in the table)";
   text << "\n";
+  if (failed > diverged)
+    text << "  warning: " << failed - diverged
+         << " runs were refused by the command (see the errors below): the study's ranges "
+            "reach inputs the model does not take\n";
   if (static_cast<long>(rows.size()) < total)
-    text << "  warning: the study is unfinished: the figures below are of the runs done only\n";
+    text << "  warning: the study is unfinished: the statistics and figures are of the runs done "
+            "only (the first draws at every grid point)\n";
   nlohmann::json outputs = nlohmann::json::object();
   char line[320];
   std::snprintf(line, sizeof line, "  %-36s %7s %7s %10s %10s %10s %10s %10s %10s %10s\n", "output",
@@ -68,10 +81,14 @@ StudySummary SummariseStudy(const Study& study, const std::vector<StudyRow>& row
     std::map<std::string, long> texts;
     for (const StudyRow& r : rows)
       if (r.ok && r.outputs[k].present && r.outputs[k].is_text) ++texts[r.outputs[k].text];
-    const long missing = static_cast<long>(rows.size()) - failed - static_cast<long>(v.size());
+    long missing = 0;  // runs that succeeded without this value (a turn short of 90 deg)
+    for (const StudyRow& r : rows) missing += r.ok && !r.outputs[k].present;
+    long text_count = 0;
+    for (const auto& [value, n] : texts) text_count += n;
     nlohmann::json o;
     o["count"] = v.size();
-    o["missing"] = missing;  // runs that succeeded without this value (a turn short of 90 deg)
+    o["missing"] = missing;
+    if (text_count) o["text_count"] = text_count;
     if (!texts.empty()) {
       nlohmann::json t = nlohmann::json::object();
       for (const auto& [value, n] : texts) t[value] = n;
@@ -87,9 +104,10 @@ StudySummary SummariseStudy(const Study& study, const std::vector<StudyRow>& row
       mean /= static_cast<double>(v.size());
       double ss = 0;
       for (double x : v) ss += (x - mean) * (x - mean);
-      const double sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0;
+      const double sd =
+          v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : std::nan("");
       o["mean"] = mean;
-      o["sd"] = sd;
+      o["sd"] = v.size() > 1 ? nlohmann::json(sd) : nlohmann::json(nullptr);
       o["min"] = v.front();
       o["max"] = v.back();
       nlohmann::json pct;
@@ -113,13 +131,13 @@ StudySummary SummariseStudy(const Study& study, const std::vector<StudyRow>& row
     const std::size_t k = static_cast<std::size_t>(
         std::find(study.outputs.begin(), study.outputs.end(), e.output) - study.outputs.begin());
     const std::vector<double> v = Numbers(rows, k);
-    long hits = 0;
+    long hits = 0, missing = 0;
     for (double x : v) hits += e.below ? x < e.threshold : x > e.threshold;
+    for (const StudyRow& r : rows) missing += r.ok && !r.outputs[k].present;
     const long n = static_cast<long>(v.size());
-    nlohmann::json x = {{"output", e.output},
-                        {e.below ? "below" : "above", e.threshold},
-                        {"runs", n},
-                        {"exceeding", hits}};
+    nlohmann::json x = {{"output", e.output}, {e.below ? "below" : "above", e.threshold},
+                        {"runs", n},          {"exceeding", hits},
+                        {"missing", missing}, {"failed", failed}};
     const std::string what = e.output + (e.below ? " < " : " > ") + G(e.threshold, 6);
     if (n > 0) {
       const auto [lo, hi] = ClopperPearson(hits, n);
@@ -133,11 +151,17 @@ StudySummary SummariseStudy(const Study& study, const std::vector<StudyRow>& row
     } else {
       text << "  P(" << what << "): no run has a value\n";
     }
-    if (failed) {
-      x["note"] = "failed runs and runs without the value are left out";
-      text << "    (" << failed
-           << " failed runs left out; counted as exceeding, P would be at most "
-           << G(static_cast<double>(hits + failed) / static_cast<double>(n + failed)) << ")\n";
+    // The runs without a value may be the worst ones: the bound if every one of them exceeded.
+    if (failed + missing > 0) {
+      const long m = failed + missing;
+      const double worst_upper = ClopperPearson(hits + m, n + m).second;
+      x["worst_case_upper_95"] = worst_upper;
+      x["note"] =
+          "failed runs and runs without the value are left out of the probability; "
+          "worst_case_upper_95 counts them all as exceeding";
+      text << "    (left out: " << failed << " failed, " << missing
+           << " without the value; counted as exceeding, the 95 % upper bound would be "
+           << G(worst_upper) << ")\n";
     }
     ex.push_back(x);
   }
@@ -234,7 +258,9 @@ std::vector<std::pair<std::string, std::string>> StudyFigures(const Study& study
         if (r->outputs[k].present && !r->outputs[k].is_text)
           xy.emplace_back(r->parameters[p], r->outputs[k].number);
       if (xy.size() < 2) continue;
-      const std::size_t step = (xy.size() + 1999) / 2000;
+      // At most about 2000 crosses: each run kept with probability 2000 / n by a hash of its
+      // number (an every-m-th choice would alias with a grid).
+      const std::size_t keep_one_in = (xy.size() + 1999) / 2000;
       double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
       for (const auto& [x, y] : xy) {
         x0 = std::min(x0, x);
@@ -247,10 +273,14 @@ std::vector<std::pair<std::string, std::string>> StudyFigures(const Study& study
       plot.x_label = Label(par);
       plot.y_label = name;
       Series s;
-      s.label =
-          "a run" + std::string(step > 1 ? " (every " + std::to_string(step) + "th shown)" : "");
+      s.label = "a run" + std::string(keep_one_in > 1 ? " (a sample of about one in " +
+                                                            std::to_string(keep_one_in) + " shown)"
+                                                      : "");
       const double ax = 0.006 * std::max(x1 - x0, 1e-12), ay = 0.008 * std::max(y1 - y0, 1e-12);
-      for (std::size_t i = 0; i < xy.size(); i += step) Cross(s, xy[i].first, xy[i].second, ax, ay);
+      for (std::size_t i = 0; i < xy.size(); ++i)
+        if (keep_one_in == 1 ||
+            (static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull >> 40) % keep_one_in == 0)
+          Cross(s, xy[i].first, xy[i].second, ax, ay);
       plot.series.push_back(s);
       plot.legend_below = true;
       std::string pfile = par.name;
@@ -277,6 +307,12 @@ std::string StudyReportHtml(const Study& study, const StudySummary& summary,
   if (!study.description.empty()) os << "<p>" << EscapeXml(study.description) << "</p>\n";
   std::string base;
   for (const std::string& w : study.command) base += (base.empty() ? "" : " ") + w;
+  if (j["unfinished"].get<bool>())
+    os << "<p><b>Unfinished study:</b> the tables and figures are of the runs done only (the "
+          "first draws at every grid point). Run the same command again to finish it.</p>\n";
+  if (j["runs_failed"].get<long>() > j["runs_diverged"].get<long>())
+    os << "<p><b>Warning:</b> " << j["runs_failed"].get<long>() - j["runs_diverged"].get<long>()
+       << " runs were refused by the command (their errors below).</p>\n";
   os << "<p>Base run: <code>mmgkit " << EscapeXml(base) << "</code>; " << j["runs_done"] << " of "
      << j["runs"] << " runs done, " << j["runs_failed"] << " failed; seed " << study.seed
      << ". The table of every run is <a href=\"results.csv\">"
@@ -315,9 +351,10 @@ std::string StudyReportHtml(const Study& study, const StudySummary& summary,
        << "</td>";
     if (o.contains("mean")) {
       const nlohmann::json& p = o["percentiles"];
-      for (double v : {o["mean"].get<double>(), o["sd"].get<double>(), o["min"].get<double>(),
-                       p["p5"].get<double>(), p["p50"].get<double>(), p["p95"].get<double>(),
-                       o["max"].get<double>()})
+      for (double v :
+           {o["mean"].get<double>(), o["sd"].is_null() ? std::nan("") : o["sd"].get<double>(),
+            o["min"].get<double>(), p["p5"].get<double>(), p["p50"].get<double>(),
+            p["p95"].get<double>(), o["max"].get<double>()})
         os << "<td>" << G(v) << "</td>";
     } else {
       os << "<td colspan=\"7\">" << (o.contains("texts") ? EscapeXml(o["texts"].dump()) : "-")
@@ -328,7 +365,9 @@ std::string StudyReportHtml(const Study& study, const StudySummary& summary,
   os << "</table>\n";
   if (!j["exceedance"].empty()) {
     os << "<h2>Exceedance probabilities</h2>\n<table><tr><th>event</th><th>runs</th>"
-          "<th>exceeding</th><th>probability</th><th>95 % interval (Clopper-Pearson)</th></tr>\n";
+          "<th>exceeding</th><th>probability</th><th>95 % interval (Clopper-Pearson)</th>"
+          "<th>left out (failed, no value)</th><th>95 % upper bound if they all exceeded</th>"
+          "</tr>\n";
     for (const nlohmann::json& e : j["exceedance"]) {
       const bool below = e.contains("below");
       os << "<tr><td>" << EscapeXml(e["output"].get<std::string>()) << (below ? " &lt; " : " &gt; ")
@@ -340,7 +379,10 @@ std::string StudyReportHtml(const Study& study, const StudySummary& summary,
            << G(e["confidence_95"][1].get<double>()) << "]</td>";
       else
         os << "<td>-</td><td>-</td>";
-      os << "</tr>\n";
+      os << "<td>" << e["failed"] << ", " << e["missing"] << "</td><td>"
+         << (e.contains("worst_case_upper_95") ? G(e["worst_case_upper_95"].get<double>())
+                                               : std::string("-"))
+         << "</td></tr>\n";
     }
     os << "</table>\n";
   }

@@ -86,7 +86,7 @@ int CheckHelmCommand(const std::vector<std::string>& args) {
     throw UsageError("--max-drift must be in (0, 90] deg");
   if (!(step > 0) || step > 180) throw UsageError("--step must be in (0, 180] deg");
   Setup s = Prepare(vm);
-  for (const std::string& w : s.context.warnings) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : s.context.warnings) Warn(w);
   const Ship<double>& ship = s.file.ship;
   if (!ship.wind.given())
     throw UsageError(s.file.path + " has no wind section (the ship's above-water areas)");

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -18,6 +20,13 @@ using detail::YamlReader;
 constexpr const char* kFormat = "mmgkit-study/1";
 // More runs than this is a typing error, not a study (10^9 KVLCC2 turns: a day on 1000 cores).
 constexpr double kMaxRuns = 1e9;
+
+// The nearest double to the value's 15-significant-digit decimal.
+double Decimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return std::strtod(buf, nullptr);
+}
 
 int Line(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
@@ -84,7 +93,7 @@ StudyParameter ReadParameter(const YamlReader& rd, const YAML::Node& n, const st
     if (d["count"]) {
       const long count = Count(rd, d["count"], g + ".count", from == to ? 1 : 2, 1e6);
       for (long i = 0; i < count; ++i)
-        p.values.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+        p.values.push_back(count == 1 ? from : Decimal(from + (to - from) * i / (count - 1)));
     } else {
       const YAML::Node s = rd.Require(d, g, "step");
       const double step = rd.Number(s, g + ".step");
@@ -92,9 +101,11 @@ StudyParameter ReadParameter(const YamlReader& rd, const YAML::Node& n, const st
       const double count = std::floor((std::abs(to - from) + 1e-9 * step) / step) + 1;
       if (count > 1e6) rd.Fail(s, g + ".step", "more than 10^6 grid values");
       const double sign = to >= from ? 1 : -1;
-      // Each value from the start (not by repeated addition), so 0.1 steps land on 0.3.
+      // Each value from the start (not by repeated addition), rounded to 15 significant digits
+      // (a double holds 15 decimal digits exactly), so a 0.1 step lands on 0.3, not on
+      // 0.30000000000000004.
       for (long i = 0; i < static_cast<long>(count); ++i)
-        p.values.push_back(from + sign * step * static_cast<double>(i));
+        p.values.push_back(Decimal(from + sign * step * static_cast<double>(i)));
     }
   } else if (kind == "uniform") {
     rd.CheckKeys(d, g, {"min", "max"});
@@ -216,7 +227,9 @@ Study ParseStudyFile(const std::string& text, const std::string& path) {
             "repeated)");
   total *= static_cast<double>(s.runs);
   if (total > kMaxRuns)
-    rd.Fail(root, "", "the study has " + std::to_string(total) + " runs; at most 10^9");
+    rd.Fail(
+        root, "",
+        "the study has " + std::to_string(static_cast<long long>(total)) + " runs; at most 10^9");
 
   const YAML::Node outputs = rd.NonEmptyList(rd.Require(root, "", "outputs"), "outputs",
                                              "outputs (keys of the run's JSON summary)");

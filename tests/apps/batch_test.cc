@@ -70,10 +70,10 @@ TEST(StudyFile, GridsAreExactAndTheRunsTheirProduct) {
       "  - {name: --rudder, unit: deg, grid: {from: 0.1, to: 0.3, step: 0.1}}\n"
       "  - {name: --speed, unit: kn, grid: {from: 10, to: 16, count: 4}}\n",
       "study.yaml");
-  // From the start each time (not by repeated addition): 0.1 + 2 x 0.1 is 0.30000000000000004,
-  // the value a user means by the grid's end.
+  // From the start each time and rounded to 15 digits: 0.1 + 2 x 0.1 is 0.30000000000000004,
+  // the grid's end the user wrote is 0.3.
   ASSERT_EQ(s.parameters[0].values.size(), 3u);
-  EXPECT_EQ(s.parameters[0].values[2], 0.1 + 2 * 0.1);
+  EXPECT_EQ(s.parameters[0].values[2], 0.3);
   EXPECT_EQ(s.parameters[1].values, (std::vector<double>{10, 12, 14, 16}));
   EXPECT_EQ(StudyRunCount(s), 12);
   // The first parameter varies slowest.
@@ -151,8 +151,9 @@ TEST(StudyRunner, RowsAreTheCommandsOwnNumbersWhateverTheThreads) {
   for (const StudyRow& r : one) a += StudyCsvRow(r);
   for (const StudyRow& r : two) b += StudyCsvRow(r);
   EXPECT_EQ(a, b);
-  // Run 4: --rudder 35 and its drawn speed, run as a command alone.
-  const StudyRow& r = one[4];
+  // Draw-major: run 5 is the third draw at the second point (--rudder 35), run as a command
+  // alone.
+  const StudyRow& r = one[5];
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.parameters[0], 35);
   Capture alone;
@@ -165,6 +166,9 @@ TEST(StudyRunner, RowsAreTheCommandsOwnNumbersWhateverTheThreads) {
   ASSERT_TRUE(back);
   EXPECT_EQ(StudyCsvRow(*back), StudyCsvRow(r));
   EXPECT_FALSE(ParseStudyCsvRow(s, "4,ok,35"));  // a torn line
+  // Whole numbers are written as integers (an option such as --seed reads only digits).
+  EXPECT_EQ(ExactNumber(1e6), "1000000");
+  EXPECT_EQ(ExactNumber(0.1), "0.1");
 }
 
 TEST(StudyRunner, AFailingRunIsARowWithItsErrorAndTheOthersGoOn) {
@@ -201,6 +205,50 @@ TEST(StudyRunner, NamesTheBaseDoesNotKnowStopTheStudyAtItsLine) {
             std::string::npos);
   EXPECT_NE(message("name: --speed\n    unit: kn", "name: ship.hull.N_q").find("N_q"),
             std::string::npos);
+}
+
+TEST(StudyRunner, OnlySimulatingCommandsAndScalarOutputs) {
+  const auto message = [](const std::string& text) {
+    try {
+      StudyRunner(ParseStudyFile(text, kData + "/studies/test.yaml"), "");
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("format: mmgkit-study/1\nname: a\ncommand: standard kvlcc2\noutputs: [x]\n")
+                .find("cannot run 'standard'"),
+            std::string::npos);
+  EXPECT_NE(message("format: mmgkit-study/1\nname: a\ncommand: turn kvlcc2 --uncertainty\n"
+                    "outputs: [x]\n")
+                .find("--uncertainty"),
+            std::string::npos);
+  EXPECT_NE(message("format: mmgkit-study/1\nname: a\ncommand: turn kvlcc2 --heading-change 90\n"
+                    "outputs: [imo.advance]\n")
+                .find("is a group, not a value"),
+            std::string::npos);
+}
+
+TEST(StudyRunner, TextOutputsStayTextThroughTheCsv) {
+  // A text that looks like a number, an empty text, a comma and a quote: quoted in the CSV,
+  // read back as the same texts (the journal a study resumes from).
+  const Study s = ParseStudyFile(
+      "format: mmgkit-study/1\nname: a\ncommand: turn kvlcc2\noutputs: [a, b, c]\n", "study.yaml");
+  StudyRow r;
+  r.run = 7;
+  r.ok = true;
+  r.outputs.resize(3);
+  const char* texts[] = {"12", "", "end, \"grounded\""};
+  for (int k = 0; k < 3; ++k) {
+    r.outputs[k].present = r.outputs[k].is_text = true;
+    r.outputs[k].text = texts[k];
+  }
+  const std::optional<StudyRow> back = ParseStudyCsvRow(s, StudyCsvRow(r));
+  ASSERT_TRUE(back);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(back->outputs[k].present && back->outputs[k].is_text) << k;
+    EXPECT_EQ(back->outputs[k].text, texts[k]);
+  }
 }
 
 TEST(StudyRunner, ScenarioFieldsAreSetByTheirPath) {

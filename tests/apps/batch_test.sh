@@ -30,14 +30,15 @@ YAML
 "$mmgkit" batch study.yaml -o whole -q --threads 2 > /dev/null 2>&1
 test "$(wc -l < whole/results.csv)" -eq 5001 || { echo "FAIL: expected 5000 rows"; exit 1; }
 
-# Interrupted (SIGINT) part-way: the exit status is 130 and the journal keeps the runs done.
+# Interrupted part-way (SIGTERM: a background job of a script ignores SIGINT, and the batch
+# keeps a signal its caller ignores): the exit status is 130 and the journal keeps the runs done.
 "$mmgkit" batch study.yaml -o cut -q --threads 2 > cut.out 2> cut.err &
 pid=$!
 for _ in $(seq 1 100); do
   [ -s cut/journal/rank0-0.csv ] && break
   sleep 0.02
 done
-kill -INT "$pid"
+kill -TERM "$pid"
 status=0
 wait "$pid" || status=$?
 if [ "$status" -eq 130 ]; then
@@ -53,6 +54,19 @@ fi
 cmp whole/results.csv cut/results.csv || { echo "FAIL: resumed table differs"; exit 1; }
 grep -q "done before (resumed)" resume.err || [ "$status" -eq 0 ] || {
   echo "FAIL: the second run did not resume"; cat resume.err; exit 1; }
+
+# A journal torn by a hard kill: a line cut short, and a cut line joined to the next row (run
+# 10's row after a torn "1" reads as run 110 with run 10's parameters): both are dropped and
+# their runs done again, to the uninterrupted table.
+mkdir -p torn/journal
+cp whole/journal/study.txt torn/journal/
+cat whole/journal/rank0-*.csv | sort -t, -k1,1n > all.csv
+head -n 10 all.csv > torn/journal/rank0-0.csv
+printf '1' >> torn/journal/rank0-0.csv
+sed -n 11p all.csv >> torn/journal/rank0-0.csv
+printf '12,ok,15' >> torn/journal/rank0-0.csv
+"$mmgkit" batch study.yaml -o torn -q > /dev/null 2> torn.err
+cmp whole/results.csv torn/results.csv || { echo "FAIL: a torn journal changed the table"; exit 1; }
 
 # A changed study over the old journal is refused (exit 2), --fresh starts again.
 sed -i 's/seed: 3/seed: 4/' study.yaml
