@@ -154,6 +154,30 @@ FitResult FitTrials(const Ship<double>& ship, const std::vector<TimeHistory>& lo
                     const std::vector<std::string>& names, const TrialFitOptions& o) {
   if (names.empty()) throw std::invalid_argument("nothing to fit: give coefficient names");
   if (logs.empty()) throw std::invalid_argument("no trial logs to fit");
+  // The residuals are divided by the sigmas: zero, negative or NaN ones would make every
+  // residual infinite or flip its weight, and Ceres would fail far from the cause.
+  for (const auto& [value, what] : {std::pair{o.sigma_psi, "sigma_psi"},
+                                    {o.sigma_r, "sigma_r"},
+                                    {o.sigma_u, "sigma_u"},
+                                    {o.sigma_v, "sigma_v"}})
+    if (!(value > 0) || !std::isfinite(value))
+      throw std::invalid_argument(std::string("the measurement noise ") + what +
+                                  " must be a positive number");
+  if (!(o.prior_relative_sigma >= 0) || !std::isfinite(o.prior_relative_sigma))
+    throw std::invalid_argument("the prior's relative standard deviation must be >= 0");
+  for (std::size_t l = 0; l < logs.size(); ++l)
+    for (std::size_t i = 0; i < logs[l].samples.size(); ++i) {
+      const Sample& a = logs[l].samples[i];
+      for (double v : {a.t, a.x, a.y, a.psi, a.u, a.v, a.r, a.delta, a.n})
+        if (!std::isfinite(v))
+          throw std::invalid_argument("trial log " + std::to_string(l + 1) + ", sample " +
+                                      std::to_string(i) + " has a value that is not finite");
+      if (i > 0 && !(a.t > logs[l].samples[i - 1].t))
+        throw std::invalid_argument("trial log " + std::to_string(l + 1) +
+                                    ": time does not "
+                                    "increase at sample " +
+                                    std::to_string(i));
+    }
   const std::vector<int> positions = detail::Positions(ship, names);
   const int p = static_cast<int>(names.size());
   FitResult fit;

@@ -58,6 +58,31 @@ std::vector<TimeHistory> Trials(const Ship<double>& ship, unsigned seed) {
   return out;
 }
 
+// Noise sigmas that are not positive, and a log with a NaN or time going back, are refused
+// before the fit (Ceres would otherwise fail on infinite residuals, far from the cause).
+TEST(FitTrials, RefusesNoiseAndLogsItCannotUse) {
+  const Ship<double> ship = LoadShipFile(test::DataPath("ships/kvlcc2.yaml")).ship;
+  std::vector<TimeHistory> logs = Trials(ship, 1);
+  const auto message = [&](const TrialFitOptions& o, const std::vector<TimeHistory>& l) {
+    try {
+      FitTrials(ship, l, {"hull.N_r"}, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  TrialFitOptions o;
+  o.sigma_psi = 0;
+  EXPECT_NE(message(o, logs).find("sigma_psi must be a positive number"), std::string::npos);
+  o = TrialFitOptions();
+  o.prior_relative_sigma = -1;
+  EXPECT_NE(message(o, logs).find("prior"), std::string::npos);
+  o = TrialFitOptions();
+  logs[1].samples[5].psi = std::nan("");
+  EXPECT_NE(message(o, logs).find("trial log 2, sample 5 has a value that is not finite"),
+            std::string::npos);
+}
+
 // Issue 4 round trip: ten coefficients 20 % off at the start, recovered from the two noisy runs:
 // the linear derivatives within 3 %, the non-linear ones within 15 % (noise above).
 TEST(FitTrials, RoundTripRecoversTheCoefficients) {
