@@ -18,6 +18,7 @@
 #include "mmgkit/estimators/shallow_water.h"
 #include "mmgkit/estimators/wave_drift.h"
 #include "mmgkit/simulate/coefficients.h"
+#include "mmgkit/simulate/self_propulsion.h"
 #include "mmgkit/simulate/equilibrium.h"
 
 namespace fs = std::filesystem;
@@ -791,6 +792,36 @@ void CheckFitNames(const Ship<double>& ship, const std::vector<std::string>& nam
       throw UsageError(o + ": unknown coefficient '" + names[i] + "'; known: " + all);
     }
   }
+}
+
+std::vector<std::string> CheckCaptiveScale(const ShipFile& ship, const CaptiveData& data,
+                                           const std::string& path, double scale, bool scale_given,
+                                           const std::string& scale_word) {
+  std::vector<std::string> warnings;
+  // Advisory: start values without a self-propulsion point (R_0 still to be fitted, say) skip
+  // the check, with a warning.
+  std::optional<double> ship_n = ship.propeller_revolutions;
+  if (!ship_n) {
+    try {
+      ship_n = SelfPropulsionRevolutions(MmgModel<double>(ship.ship), ship.approach_speed);
+    } catch (const std::runtime_error& e) {
+      warnings.push_back(std::string("the scale of the data was not checked: ") + e.what());
+    }
+  }
+  if (!ship_n) return warnings;
+  const CaptiveScale c = SuggestCaptiveScale(data, ship.approach_speed, *ship_n);
+  if (!c.mismatch) return warnings;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "the data look like a model of scale 1:%.3g of this ship (1:%.3g from the "
+                "speeds, 1:%.3g from the propeller revolutions), but the fit runs at 1:%g",
+                c.suggested * scale, c.from_speed * scale, c.from_revolutions * scale, scale);
+  if (!scale_given)
+    throw UsageError(path + ": " + buf + "; give " + scale_word +
+                     "LAMBDA (the tested model's scale), or " + scale_word +
+                     "1 to fit at this scale anyway");
+  warnings.push_back(path + ": " + buf);
+  return warnings;
 }
 
 ShipFile FittedShip(const ShipFile& ship, const FitResult& fit, const std::string& what,

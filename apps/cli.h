@@ -14,6 +14,7 @@
 
 #include "mmgkit/app/output.h"
 #include "mmgkit/app/report.h"
+#include "mmgkit/database/captive_data.h"
 #include "mmgkit/database/ship_file.h"
 #include "mmgkit/estimators/estimate.h"
 #include "mmgkit/identify/captive.h"
@@ -105,6 +106,12 @@ int Side(const std::string& s, const char* option);
 // that names `option` ("--fit") and lists the known names.
 void CheckFitNames(const Ship<double>& ship, const std::vector<std::string>& names,
                    const char* option);
+// Whether captive data at `path` are of a model of 1:scale of `ship` (already scaled;
+// SuggestCaptiveScale): the warnings of a mismatch when the scale was given; when it was not, a
+// UsageError that tells how to give it (`scale_word`: "--scale " or "scale=").
+std::vector<std::string> CheckCaptiveScale(const ShipFile& ship, const CaptiveData& data,
+                                           const std::string& path, double scale, bool scale_given,
+                                           const std::string& scale_word);
 // The ship with a fit's values, each source saying where it was identified (`what`), with its
 // standard error and the fit's status (`unusable_note` where the fit is not usable), and the
 // fit's covariance as the uncertainty section (determined coefficients only).

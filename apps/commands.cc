@@ -502,31 +502,9 @@ int IdentifyCaptive(const std::vector<std::string>& args) {
   const Particulars& p = ship.ship.particulars;
   const CaptiveData data = ReadCaptiveData(path, p.L_pp / p.d);
   for (const std::string& w : data.warnings) std::cout << "warning: " << path << ": " << w << "\n";
-  // Advisory: start values without a self-propulsion point (R_0 still to be fitted, say) skip
-  // the check, with a warning.
-  std::optional<double> ship_n = ship.propeller_revolutions;
-  if (!ship_n) {
-    try {
-      ship_n = SelfPropulsionRevolutions(MmgModel<double>(ship.ship), ship.approach_speed);
-    } catch (const std::runtime_error& e) {
-      std::cout << "warning: the scale of the data was not checked: " << e.what() << "\n";
-    }
-  }
-  if (ship_n) {
-    const CaptiveScale c = SuggestCaptiveScale(data, ship.approach_speed, *ship_n);
-    if (c.mismatch) {
-      char buf[512];
-      std::snprintf(buf, sizeof buf,
-                    "the data look like a model of scale 1:%.3g of this ship (1:%.3g from the "
-                    "speeds, 1:%.3g from the propeller revolutions), but the fit runs at 1:%g",
-                    c.suggested * scale, c.from_speed * scale, c.from_revolutions * scale, scale);
-      if (vm["scale"].defaulted())
-        throw std::runtime_error(path + ": " + buf +
-                                 "; give --scale LAMBDA (the tested model's scale), or --scale 1 "
-                                 "to fit at this scale anyway");
-      std::cout << "warning: " << path << ": " << buf << "\n";
-    }
-  }
+  for (const std::string& w :
+       CheckCaptiveScale(ship, data, path, scale, !vm["scale"].defaulted(), "--scale "))
+    std::cout << "warning: " << w << "\n";
   CaptiveFitOptions options;
   options.use_rudder_forces = !vm.count("no-rudder-forces");
   options.progress = [](int it, double cost, double step, double t) {

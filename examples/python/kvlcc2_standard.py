@@ -62,7 +62,7 @@ for key, r in zigzags.items():
 fig, ax = plt.subplots(figsize=(6, 6))
 for side, r in turns.items():
     h = r.history
-    ax.plot(h["y_m"] / L, h["x_m"] / L, label="35 deg to " + side)
+    ax.plot(h["y_m"] / L, h["x_m"] / L, label="35 deg to " + side + ", then pull-out")
 ax.set_xlabel("east y / L")
 ax.set_ylabel("north x / L")
 ax.set_aspect("equal")

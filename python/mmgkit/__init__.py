@@ -19,6 +19,7 @@ import math as _math
 import operator as _operator
 import os as _os
 import shlex as _shlex
+import sys as _sys
 import warnings as _warnings
 
 from . import _mmgkit
@@ -57,9 +58,25 @@ def data_dirs():
     return dirs
 
 
-def _warn_all(messages, prefix="", stacklevel=3):
+def _caller_stacklevel():
+    """The stacklevel, for a warnings.warn in the function calling this one, of the first
+    frame outside this file: the user's line that called the package, however deep the call
+    went in here, so that the default filter tells warnings from different lines apart."""
+    frame = _sys._getframe(1)
+    level = 1
+    while frame is not None and frame.f_code.co_filename == __file__:
+        frame = frame.f_back
+        level += 1
+    return level
+
+
+def _warn(message):
+    _warnings.warn(message, stacklevel=_caller_stacklevel())
+
+
+def _warn_all(messages, prefix=""):
     for m in messages:
-        _warnings.warn(prefix + m, stacklevel=stacklevel)
+        _warnings.warn(prefix + m, stacklevel=_caller_stacklevel())
 
 
 # --------------------------------------------------------------------------------------------
@@ -85,9 +102,11 @@ def load_ship(name_or_path, *, hull="auto", added_mass="zhou1983", friction="sch
             also in Ship.warnings).
 
     Returns:
-        Ship: name, path, particulars (dict, SI: L_pp [m], B [m], d [m], displacement
-        [m^3], ..., rudder_max [rad]), coefficients (dict name -> non-dimensional value),
-        sources (provenance of each value), warnings, approach_speed [m/s].
+        Ship: name, path, particulars (read-only mapping, SI: L_pp [m], B [m], d [m],
+        displacement [m^3], ..., rudder_max [rad]), coefficients (read-only mapping name ->
+        non-dimensional value; Ship.set_coefficient changes one), sources (provenance of
+        each value, read-only), warnings (tuple), approach_speed [m/s] (read-only: another
+        speed is each manoeuvre's speed=).
 
     Raises:
         InputError: the file cannot be read or no bundled ship has that name; the message
@@ -130,13 +149,14 @@ class Result:
 
     Attributes:
         indices: dict, the command line's ``--json`` of the same run (advance_L,
-            tactical_diameter_L, overshoots_deg, imo, conditions, ...; lengths in ship
-            lengths L, times in s, angles in degrees, speeds in m/s; None where the run does
-            not define a value).
+            tactical_diameter_L, overshoots_deg, imo, conditions, ...; None where the run does
+            not define a value). Each key carries its unit: _L ship lengths, _s, _deg, _m,
+            _m_s, _kn (course_keeping.mean_speed_kn), _kW, _rpm, ...; not all SI.
         history: dict of 1-D float64 NumPy arrays with the command line's CSV columns:
             t_s, x_m, y_m (north, east), psi_deg, u_m_s, v_m_s, r_deg_s, delta_deg,
             rudder_command_deg, n_rps, track_m, event (1.0 at a located event), phi_deg,
-            p_deg_s. Copies: changing them changes nothing else.
+            p_deg_s. A read-only view of ``raw`` (which analyze, to_csv and the identifiers
+            use): the arrays cannot be written; ``.copy()`` one to change it.
         raw: the C++ time history (mmgkit.History), e.g. to write it as CSV or fit to it.
         warnings: what the command warned of (also issued with warnings.warn, except the
             ship's own warnings, which load_ship issued).
@@ -151,7 +171,10 @@ class Result:
     @property
     def history(self):
         if self._history is None:
-            self._history = self.raw.to_dict()
+            history = self.raw.to_dict()
+            for column in history.values():
+                column.flags.writeable = False
+            self._history = history
         return self._history
 
     def to_csv(self, path):
@@ -179,7 +202,8 @@ def _number(value):
 
 def _knots(speed):
     """A speed [m/s] as the knots of --speed: the double q with q * 1852/3600 == speed when
-    there is one (the command line multiplies by 1852/3600), else the nearest."""
+    there is one (the command line multiplies by 1852/3600), else q = speed / (1852/3600),
+    whose product is within 1 ulp of speed (not every double is such a product)."""
     v = float(speed)
     q = v / _KNOT
     for c in (q, _math.nextafter(q, _math.inf), _math.nextafter(q, -_math.inf)):
@@ -243,25 +267,48 @@ def _options(options):
     return [_os.fspath(o) if isinstance(o, _os.PathLike) else str(o) for o in options]
 
 
+# The function of each command run through _dispatch_command.
+_FUNCTIONS = {
+    "turn": "turning", "zigzag": "zigzag", "spiral": "spiral",
+    "reverse-spiral": "reverse_spiral", "pullout": "pull_out", "stop": "stop",
+    "coast": "coast", "speed-change": "speed_change", "course-change": "course_change",
+    "run": "run_scenario",
+}
+
+
+def _dispatch_command(command, args, ship):
+    """_mmgkit.dispatch with the command line's help refused (the command would print it and
+    return no result) and a command that returned nothing made an error."""
+    function = _FUNCTIONS.get(command, command)
+    if "-h" in args or "--help" in args:
+        raise UsageError("options: --help is for the command line; see help(mmgkit.%s)"
+                         % function)
+    indices, raw, warnings, status = _mmgkit.dispatch(command, args, ship)
+    if status != 0 or indices is None or raw is None:
+        raise UsageError("mmgkit %s gave no result (exit status %d); see help(mmgkit.%s)"
+                         % (command, status, function))
+    return indices, raw, warnings
+
+
 def _ship_argument(ship):
     # Only names the ship (the command runs the one handed over); never read as an option.
     name = ship.name or "ship"
     return "ship" if name.startswith("-") else name
 
 
-def _warn_run(warnings, ship, stacklevel):
-    """The command's warnings but the ship's own (load_ship issued them); stacklevel: of the
-    caller's line, counted from here."""
+def _warn_run(warnings, ship):
+    """The command's warnings but the ship's own (load_ship issued them), at the caller's
+    line."""
     known = set()
     if ship is not None:
         known = {ship.path + ": " + w for w in ship.warnings}
-    _warn_all((w for w in warnings if w not in known), stacklevel=stacklevel + 1)
+    _warn_all(w for w in warnings if w not in known)
 
 
 def _dispatch(command, ship, args):
     ship = _ship(ship)
-    indices, raw, warnings, _ = _mmgkit.dispatch(command, [_ship_argument(ship)] + args, ship)
-    _warn_run(warnings, ship, 4)
+    indices, raw, warnings = _dispatch_command(command, [_ship_argument(ship)] + args, ship)
+    _warn_run(warnings, ship)
     return Result(raw, indices, warnings)
 
 
@@ -391,8 +438,8 @@ def pull_out(ship, rudder_deg=35.0, *, duration=None, options=None, **conditions
     ship = _ship(ship)
     args = [_ship_argument(ship)] + _arguments(conditions, options, rudder=rudder_deg,
                                                duration=duration)
-    indices, (stbd, port), warnings, _ = _mmgkit.dispatch("pullout", args, ship)
-    _warn_run(warnings, ship, 3)
+    indices, (stbd, port), warnings = _dispatch_command("pullout", args, ship)
+    _warn_run(warnings, ship)
     return indices, Result(stbd, None, warnings), Result(port, None, warnings)
 
 
@@ -485,14 +532,15 @@ def run_scenario(scenario, ship=None, options=None):
 
     Returns:
         Result: indices = ``mmgkit run SCENARIO --json -`` (scenario, ship, end, duration_s,
-        events, min_under_keel_clearance_m, min_bank_clearance_m, course_keeping, ...; SI
-        units), history = the run's time history (its ``--csv`` columns).
+        events, min_under_keel_clearance_m, min_bank_clearance_m, course_keeping, ...; each
+        key carries its unit: _s, _m, _deg, course_keeping.mean_speed_kn in knots, _kW,
+        _rpm, ...), history = the run's time history (its ``--csv`` columns).
     """
     if ship is not None:
         ship = _ship(ship)
     args = [_bundled(scenario, "scenarios")] + _options(options)
-    indices, raw, warnings, _ = _mmgkit.dispatch("run", args, ship)
-    _warn_run(warnings, ship, 3)
+    indices, raw, warnings = _dispatch_command("run", args, ship)
+    _warn_run(warnings, ship)
     return Result(raw, indices, warnings)
 
 
@@ -574,6 +622,8 @@ def batch(study, output_dir, threads=0, fresh=False):
     UsageError for the arguments.
     """
     output_dir = _os.fspath(output_dir)
+    if _os.fspath(study) in ("-h", "--help"):  # the command would print its help, no result
+        raise UsageError("study: --help is for the command line; see help(mmgkit.batch)")
     args = [_os.fspath(study), "-o", output_dir, "--threads", str(_operator.index(threads)),
             "-q"]
     if fresh:
@@ -582,6 +632,9 @@ def batch(study, output_dir, threads=0, fresh=False):
     if status == 130:
         raise KeyboardInterrupt("mmgkit batch interrupted; %s holds the runs done, the same "
                                 "call again resumes" % output_dir)
+    if status != 0:
+        raise UsageError("mmgkit batch gave no result (exit status %d); see help(mmgkit.batch)"
+                         % status)
     with open(_os.path.join(output_dir, "summary.json")) as f:
         summary = _json.load(f)
     return BatchResult(output_dir, _read_table(_os.path.join(output_dir, "results.csv")),
@@ -679,7 +732,7 @@ def _finish_fit(ship, details):
     _warn_all(details["warnings"])
     if not fit.usable:
         # Never silently: the caller sees the flag and a warning.
-        _warnings.warn("the fit is not a result: " + fit.status, stacklevel=3)
+        _warn("the fit is not a result: " + fit.status)
     return fit
 
 
@@ -721,7 +774,7 @@ def identify_trials(ship, logs, fit, *, segment=10.0, dt=None, prior=0.0,
     return _finish_fit(fitted, details)
 
 
-def identify_captive(ship, data, fit, *, scale=1.0, use_rudder_forces=True,
+def identify_captive(ship, data, fit, *, scale=None, use_rudder_forces=True,
                      max_iterations=100):
     """Fit coefficients to captive-model tests (``mmgkit identify captive``).
 
@@ -731,7 +784,9 @@ def identify_captive(ship, data, fit, *, scale=1.0, use_rudder_forces=True,
         fit: coefficient names.
         scale: Froude scale of the tested model, 1:scale (the data's revolutions are the
             model's); the fit runs on the ship scaled to it, the fitted ship comes back at the
-            ship's own scale. No check of the data's scale here (the command line has one).
+            ship's own scale. None: 1, and, as the command line without --scale, a UsageError
+            suggesting the scale when the data's speeds and revolutions are those of a model
+            of another scale; a scale given that the data do not fit is a warning.
         use_rudder_forces: also fit the measured rudder force and thrust where given.
 
     Returns:
@@ -739,6 +794,7 @@ def identify_captive(ship, data, fit, *, scale=1.0, use_rudder_forces=True,
     """
     ship = _ship(ship)
     names = [n.strip() for n in fit.split(",")] if isinstance(fit, str) else list(fit)
-    fitted, details = _mmgkit.identify_captive(ship, _os.fspath(data), names, float(scale),
-                                               bool(use_rudder_forces), int(max_iterations))
+    fitted, details = _mmgkit.identify_captive(
+        ship, _os.fspath(data), names, None if scale is None else float(scale),
+        bool(use_rudder_forces), int(max_iterations))
     return _finish_fit(fitted, details)

@@ -45,11 +45,14 @@ py::object ToPython(const nlohmann::json& j) {
 namespace {
 
 // The CSV columns (database/src/trial_log.cc kTimeHistoryCsvHeader) and how each maps to a
-// Sample: the field and the factor from SI to the column's unit.
+// Sample: the field and the factor from SI to the column's unit (1 or 1 / kDeg).
 struct Column {
   const char* name;
   double Sample::*field;
   double factor;
+  // The column's unit back to SI as the CSV reader converts (degrees * kDeg): in[i] / factor
+  // is not always the same double.
+  double ToSi(double v) const { return factor == 1 ? v : v * kDeg; }
 };
 constexpr Column kColumns[] = {
     {"t_s", &Sample::t, 1},
@@ -120,7 +123,7 @@ TimeHistory HistoryFromDict(const py::dict& d) {
     for (std::size_t i = 0; i < n; ++i) {
       Sample& s = th.samples[i];
       if (c.field)
-        s.*c.field = in[i] / c.factor;
+        s.*c.field = c.ToSi(in[i]);
       else
         s.event = in[i] != 0;
     }

@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
 
 #include "cli.h"
 #include "common.h"
 #include "mmgkit/database/captive_data.h"
 #include "mmgkit/identify/captive.h"
 #include "mmgkit/identify/trials.h"
+#include "mmgkit/simulate/self_propulsion.h"
 
 namespace mmgkit::python {
 namespace {
@@ -52,12 +55,15 @@ py::dict FitDict(const FitResult& fit) {
   return d;
 }
 
-py::tuple IdentifyTrials(const ShipFile& ship, const std::vector<TimeHistory>& logs,
+py::tuple IdentifyTrials(const ShipFile& given, const std::vector<TimeHistory>& logs,
                          const std::vector<std::string>& names, const std::string& what,
                          double segment, std::optional<double> dt, double prior, bool rudder_offset,
                          double sigma_psi_deg, double sigma_r_deg_s, double sigma_uv,
                          int max_iterations, bool measured_wind) {
   if (logs.empty()) throw UsageError("logs needs at least one log");
+  // A copy, taken with the GIL held: `given` is the Python object's, which another thread may
+  // change (set_coefficient) while the fit runs without the GIL.
+  const ShipFile ship = given;
   app::cli::CheckFitNames(ship.ship, names, "fit");
   TrialFitOptions o;
   o.segment_length = segment;
@@ -86,11 +92,13 @@ py::tuple IdentifyTrials(const ShipFile& ship, const std::vector<TimeHistory>& l
   return py::make_tuple(std::move(fitted), FitDict(fit));
 }
 
-// At the tests' scale 1:scale (the data's revolutions are the model's); the fitted ship is
-// returned at the ship's own scale, as `identify captive --scale -o` writes it.
+// At the tests' scale 1:scale (the data's revolutions are the model's; None: 1, with the
+// command line's check of the data's scale); the fitted ship is returned at the ship's own
+// scale, as `identify captive --scale -o` writes it.
 py::tuple IdentifyCaptive(const ShipFile& given, const std::string& path,
-                          const std::vector<std::string>& names, double scale,
+                          const std::vector<std::string>& names, std::optional<double> scale_arg,
                           bool use_rudder_forces, int max_iterations) {
+  const double scale = scale_arg.value_or(1.0);
   if (!(scale > 0) || !std::isfinite(scale)) throw UsageError("scale must be positive");
   ShipFile ship = given;
   if (scale != 1) FroudeScale(ship, scale);
@@ -106,6 +114,9 @@ py::tuple IdentifyCaptive(const ShipFile& given, const std::string& path,
     const Particulars& p = ship.ship.particulars;
     const CaptiveData data = ReadCaptiveData(path, p.L_pp / p.d);
     for (const std::string& w : data.warnings) warnings.push_back(path + ": " + w);
+    for (const std::string& w :
+         app::cli::CheckCaptiveScale(ship, data, path, scale, scale_arg.has_value(), "scale="))
+      warnings.push_back(w);
     fit = FitCaptive(ship.ship, data, names, o);
     fitted = app::cli::FittedShip(
         ship, fit, path + ", captive regression of " + std::to_string(data.rows.size()) + " rows",
@@ -113,8 +124,9 @@ py::tuple IdentifyCaptive(const ShipFile& given, const std::string& path,
     if (scale != 1) FroudeScale(fitted, 1 / scale);
   }
   py::dict d = FitDict(fit);
-  py::list all = d["warnings"];
-  for (const std::string& w : warnings) all.append(w);
+  // In the command line's order: the data's and the scale check's, then the fit's.
+  warnings.insert(warnings.end(), fit.warnings.begin(), fit.warnings.end());
+  d["warnings"] = warnings;
   return py::make_tuple(std::move(fitted), d);
 }
 
@@ -126,7 +138,7 @@ void RegisterIdentify(py::module_& m) {
         py::arg("rudder_offset"), py::arg("sigma_psi_deg"), py::arg("sigma_r_deg_s"),
         py::arg("sigma_uv"), py::arg("max_iterations"), py::arg("measured_wind"));
   m.def("identify_captive", &IdentifyCaptive, py::arg("ship"), py::arg("data"), py::arg("fit"),
-        py::arg("scale"), py::arg("use_rudder_forces"), py::arg("max_iterations"));
+        py::arg("scale") = py::none(), py::arg("use_rudder_forces"), py::arg("max_iterations"));
 }
 
 }  // namespace mmgkit::python

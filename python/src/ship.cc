@@ -3,6 +3,8 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -37,28 +39,54 @@ EstimateOptions Options(const std::string& hull, const std::string& added_mass,
                         const std::string& friction, const std::string& residual,
                         const std::string& wake, const std::string& epsilon,
                         bool allow_extrapolation, double model_scale) {
-  std::vector<std::string> args = {"--hull",     hull, "--added-mass", added_mass,
-                                   "--friction", friction, "--residual", residual,
-                                   "--wake",     wake, "--epsilon",    epsilon};
+  std::vector<std::string> args = {"--hull",     hull,     "--added-mass", added_mass,
+                                   "--friction", friction, "--residual",   residual,
+                                   "--wake",     wake,     "--epsilon",    epsilon};
   if (allow_extrapolation) args.push_back("--allow-extrapolation");
-  EstimateOptions o = app::cli::EstimateOptionsFrom(
-      app::cli::Parse(args, app::cli::EstimationOptions(), nullptr));
+  EstimateOptions o =
+      app::cli::EstimateOptionsFrom(app::cli::Parse(args, app::cli::EstimationOptions(), nullptr));
   o.model_scale = model_scale;
   return o;
 }
 
-py::dict Particulars(const ShipFile& f) {
+// The Ship's dicts and lists are built afresh at every access: they are handed out read-only
+// (types.MappingProxyType, tuple), so that writing to one raises TypeError instead of changing a
+// copy nobody sees; set_coefficient changes a coefficient.
+py::object ReadOnly(const py::dict& d) {
+  return py::module_::import("types").attr("MappingProxyType")(d);
+}
+
+py::object Particulars(const ShipFile& f) {
   mmgkit::Particulars p = f.ship.particulars;  // Visit is non-const
   py::dict d;
   p.Visit([&](const char* name, double& value, Dimension, Constraint) { d[name] = value; });
-  return d;
+  return ReadOnly(d);
 }
 
-py::dict Coefficients(const ShipFile& f) {
+py::object Coefficients(const ShipFile& f) {
   py::dict d;
   for (const std::string& key : CoefficientKeys(f.ship))
     d[py::str(key)] = CoefficientValue(f.ship, key);
-  return d;
+  return ReadOnly(d);
+}
+
+py::object Sources(const ShipFile& f) {
+  py::dict d;
+  for (const auto& [key, source] : f.sources) d[py::str(key)] = source;
+  return ReadOnly(d);
+}
+
+py::tuple Warnings(const ShipFile& f) { return py::tuple(py::cast(f.warnings)); }
+
+// A value in an error message as the double it is (std::to_string shows 1e-7 as 0.000000): the
+// shortest of %.15g, %.16g, %.17g that reads back to it, as Python's repr.
+std::string Number(double v) {
+  char buf[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v || std::isnan(v)) break;
+  }
+  return buf;
 }
 
 void SetCoefficient(ShipFile& f, const std::string& key, double value) {
@@ -68,10 +96,10 @@ void SetCoefficient(ShipFile& f, const std::string& key, double value) {
                      " (Ship.coefficients lists them; optional groups only where the ship file "
                      "has them)");
   if (!std::isfinite(value))
-    throw UsageError(key + " must be a finite number, got " + std::to_string(value));
+    throw UsageError(key + " must be a finite number, got " + Number(value));
   if (!SatisfiesConstraint(value, slot.constraint))
     throw UsageError(key + " " + ConstraintText(slot.constraint) + " (as the ship-file reader " +
-                     "requires), got " + std::to_string(value));
+                     "requires), got " + Number(value));
   *slot.value = value;
   f.sources[key] = "set from Python (set_coefficient)";
 }
@@ -87,23 +115,28 @@ void RegisterShip(py::module_& m) {
       .def_readonly("name", &ShipFile::name)
       .def_readonly("description", &ShipFile::description)
       .def_readonly("path", &ShipFile::path, "the file the ship was read from")
-      .def_readwrite("approach_speed", &ShipFile::approach_speed,
-                     "service approach speed [m/s] (the default speed of every manoeuvre)")
+      .def_readonly("approach_speed", &ShipFile::approach_speed,
+                    "service approach speed [m/s], the default speed of every manoeuvre "
+                    "(read-only: another speed is the manoeuvre's speed=, which sets the "
+                    "revolutions for it)")
       .def_readonly("propeller_revolutions", &ShipFile::propeller_revolutions,
                     "service propeller revolutions [1/s], or None")
       .def_readonly("loading_condition", &ShipFile::loading_condition)
       .def_readonly("scale", &ShipFile::scale, "Froude scale applied (1: as in the file)")
       .def_property_readonly("particulars", &Particulars,
-                             "dict: L_pp [m], B [m], d [m], displacement [m^3], x_G [m], k_zz "
-                             "[-], water_density [kg/m^3], D_P [m], A_R [m^2], H_R [m], "
-                             "rudder_rate [rad/s], rudder_max [rad]")
+                             "read-only mapping: L_pp [m], B [m], d [m], displacement [m^3], "
+                             "x_G [m], k_zz [-], water_density [kg/m^3], D_P [m], A_R [m^2], "
+                             "H_R [m], rudder_rate [rad/s], rudder_max [rad]")
       .def_property_readonly("coefficients", &Coefficients,
-                             "dict: every non-dimensional coefficient by name ('hull.N_r', ...)")
-      .def_readonly("sources", &ShipFile::sources,
-                    "dict: where each value came from ('given: ...', 'estimated: ...')")
+                             "read-only mapping: every non-dimensional coefficient by name "
+                             "('hull.N_r', ...); set_coefficient changes one")
+      .def_property_readonly("sources", &Sources,
+                             "read-only mapping: where each value came from ('given: ...', "
+                             "'estimated: ...')")
       .def_readonly("references", &ShipFile::references)
-      .def_readonly("warnings", &ShipFile::warnings,
-                    "what the reader or the estimator warned of (validity ranges, ...)")
+      .def_property_readonly("warnings", &Warnings,
+                             "tuple: what the reader or the estimator warned of (validity "
+                             "ranges, ...)")
       .def(
           "coefficient",
           [](const ShipFile& f, const std::string& key) { return CoefficientValue(f.ship, key); },

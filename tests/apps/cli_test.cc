@@ -301,7 +301,7 @@ TEST(CliHostile, CaptiveScaleMismatchIsRefused) {
   MMGKIT_SKIP_WITHOUT_SHARED();
   const std::string data = test::SharedPath("data/kvlcc2_simman2008/captive.csv");
   const Result r = RunMmgkit("identify captive " + data + " --ship kvlcc2 --fit hull.Y_v");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);  // a usage error: the scale must be given
   EXPECT_NE(r.out.find("the data look like a model of scale 1:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("give --scale LAMBDA"), std::string::npos) << r.out;
   const Result forced =

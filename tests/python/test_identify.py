@@ -85,3 +85,52 @@ def test_captive_fit_equals_the_cli(shared_dir, cli, tmp_path):
     for n in names:
         assert fit.ship.coefficients[n] == pytest.approx(expected[n], rel=1e-9), n
     assert fit.ship.particulars["L_pp"] == ship.particulars["L_pp"]  # back at full scale
+
+
+def _captive(shared_dir):
+    return os.path.join(shared_dir, "data", "kvlcc2_simman2008", "captive.csv")
+
+
+def test_captive_refuses_data_of_another_scale(shared_dir):
+    # The SIMMAN captive tests are of the 1:45.714 model: at the full-scale ship (scale not
+    # given) their speeds and revolutions give 1:46.4 and 1:66.5, geometric mean 1:55.6, the
+    # numbers `mmgkit identify captive captive.csv --ship kvlcc2_particulars --fit ...` (no
+    # --scale) refuses with; without the check the fit gave Y_v = -18.97, marked usable.
+    ship = mmgkit.load_ship("kvlcc2_particulars", warn=False)
+    names = ["hull.Y_v", "hull.N_v", "hull.R_0"]
+    with pytest.raises(mmgkit.UsageError,
+                       match=r"scale 1:55\.6 of this ship \(1:46\.4 from the speeds, 1:66\.5 "
+                             r"from the propeller revolutions\), but the fit runs at 1:1; "
+                             r"give scale=LAMBDA"):
+        mmgkit.identify_captive(ship, _captive(shared_dir), names)
+    # At the model's scale: no scale warning, Y_v -0.185 (the command line's --scale 45.714
+    # fit, test_captive_fit_equals_the_cli, to its three digits).
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        fit = mmgkit.identify_captive(ship, _captive(shared_dir), names, scale=45.714)
+    assert not [w for w in caught if "look like a model" in str(w.message)]
+    assert fit.usable and fit.estimates["hull.Y_v"]["value"] == pytest.approx(-0.185, abs=5e-4)
+    # A scale given is the user's: the mismatch is a warning, as on the command line.
+    with pytest.warns(UserWarning, match=r"look like a model of scale 1:55\.6 .* at 1:1$"):
+        mmgkit.identify_captive(ship, _captive(shared_dir), names, scale=1)
+
+
+def test_fit_warnings_point_at_the_callers_line(shared_dir):
+    # The same warning from two calls on two lines is shown twice under the default filter
+    # (once per line), each at the caller's line, here.
+    ship = mmgkit.load_ship("kvlcc2_particulars", warn=False)
+    names = ["hull.Y_v", "hull.N_v", "hull.R_0"]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("default")
+        first = _line()
+        mmgkit.identify_captive(ship, _captive(shared_dir), names, scale=1)
+        mmgkit.identify_captive(ship, _captive(shared_dir), names, scale=1)
+    scale = [w for w in caught if "look like a model" in str(w.message)]
+    assert [(w.filename, w.lineno) for w in scale] == [(__file__, first + 1),
+                                                       (__file__, first + 2)]
+
+
+def _line():
+    """The caller's line number."""
+    import inspect
+    return inspect.currentframe().f_back.f_lineno

@@ -207,3 +207,77 @@ def test_speed_in_m_s_is_the_cli_knots_exactly(kvlcc2):
     for speed in (7.0, 14 * 1852 / 3600, 6.123456789):
         got = mmgkit.stop(kvlcc2, speed=speed).indices["conditions"]["approach_speed_m_s"]
         assert got == speed
+
+
+def test_history_is_a_read_only_view(turn35):
+    # Result.history is cached and analyze / to_csv / the identifiers use the raw history:
+    # writing to the arrays would make them disagree, so they are read-only; copy() to change.
+    h = turn35.history
+    assert h is turn35.history  # cached
+    for key, a in h.items():
+        assert not a.flags.writeable, key
+    with pytest.raises(ValueError, match="read-only"):
+        h["psi_deg"][0] = 1.0
+    mine = h["psi_deg"].copy()
+    mine[0] = 1.0  # a copy can be changed
+
+
+def _csv_columns(path):
+    import csv
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return {name: np.array([float(r[i]) for r in rows[1:]]) for i, name in enumerate(rows[0])}
+
+
+@pytest.mark.parametrize("rudder,first", [(10, "starboard"), (20, "port")])
+def test_a_dict_converts_degrees_as_the_csv_reader(kvlcc2, tmp_path, rudder, first):
+    # A dict of columns is converted to SI as the CSV reader converts its text (degrees times
+    # pi/180, database/src/trial_log.cc ReadTimeHistoryCsv), so the CSV's columns as a dict and
+    # the CSV file itself are the same samples: analyze gives the same doubles, to the bit (but
+    # the name). Expected: analyze of the file. Zig-zags: their overshoots move with the last
+    # bit of the heading (dividing by 180/pi instead, as before, changed the 10/10's).
+    zz = mmgkit.zigzag(kvlcc2, rudder_deg=rudder, first=first)
+    path = tmp_path / "zz.csv"
+    zz.to_csv(str(path))
+    got = mmgkit.analyze(_csv_columns(path), ship_length=320.0)
+    expected = mmgkit.analyze(str(path), ship_length=320.0)
+    for key in ("id", "title"):  # "history" / the file's name
+        got.pop(key), expected.pop(key)
+    assert got == expected
+
+
+def test_analyze_a_result_history_equals_analyze_the_result(kvlcc2):
+    # analyze(r.history) goes through degrees and back (one rounding each way, which no factor
+    # makes exact for every double), analyze(r) uses the raw history: the same to 1e-12
+    # relative; the turn's indices to the bit (they do not depend on the last bit).
+    for r in (mmgkit.turning(kvlcc2), mmgkit.zigzag(kvlcc2, rudder_deg=20, first="port")):
+        via_dict = mmgkit.analyze(r.history, ship_length=320.0)
+        direct = mmgkit.analyze(r, ship_length=320.0)
+        assert_same(via_dict, direct, where="analyze")
+    turn = mmgkit.turning(kvlcc2)
+    assert mmgkit.analyze(turn.history, 320.0) == mmgkit.analyze(turn, 320.0)
+
+
+@pytest.mark.parametrize("call", [
+    lambda s: mmgkit.turning(s, options=["--help"]),
+    lambda s: mmgkit.zigzag(s, options="-h"),
+    lambda s: mmgkit.pull_out(s, options=["--help"]),
+    lambda s: mmgkit.run_scenario("canal_transit", options=["--help"]),
+])
+def test_help_in_options_is_refused(kvlcc2, call, capsys):
+    # The command would print its help and return no result (AttributeError afterwards): a
+    # UsageError pointing at the Python help instead, and nothing printed.
+    with pytest.raises(mmgkit.UsageError, match=r"--help is for the command line; see "
+                                                r"help\(mmgkit\.\w+\)"):
+        call(kvlcc2)
+    assert capsys.readouterr().out == ""
+
+
+def test_speed_in_m_s_is_within_one_ulp(kvlcc2):
+    # Not every double is q * 1852/3600 for a double q: 3.077607360639432 m/s is not, the
+    # nearest product (the knots sent, 3.077607360639432 / (1852/3600)) is 1 ulp above.
+    # Expected: that product, computed here as the command line computes it.
+    speed = 3.077607360639432
+    got = mmgkit.stop(kvlcc2, speed=speed).indices["conditions"]["approach_speed_m_s"]
+    assert got == (speed / (1852.0 / 3600.0)) * (1852.0 / 3600.0) == 3.0776073606394325
+    assert abs(got - speed) <= np.spacing(speed)

@@ -80,3 +80,38 @@ def test_save_and_reload(tmp_path, kvlcc2):
     kvlcc2.save(str(path))
     again = mmgkit.load_ship(str(path))
     assert again.coefficients == kvlcc2.coefficients
+
+
+def test_ship_mappings_are_read_only_views(kvlcc2):
+    # Ship.particulars / coefficients / sources are built afresh at each access: writing to one
+    # would change a copy nobody sees, so they are read-only (types.MappingProxyType) and
+    # warnings a tuple; set_coefficient is how a coefficient changes.
+    ship = kvlcc2.copy()
+    for name in ("particulars", "coefficients", "sources"):
+        with pytest.raises(TypeError):
+            getattr(ship, name)["hull.N_r"] = 99.0
+    assert isinstance(ship.warnings, tuple)
+    with pytest.raises(TypeError):
+        ship.warnings[0:0] = ["x"]
+    ship.set_coefficient("hull.N_r", -0.07)
+    assert ship.coefficients["hull.N_r"] == -0.07  # the view shows the ship's value
+    assert dict(ship.coefficients)["hull.N_r"] == -0.07  # and converts to a dict
+
+
+def test_approach_speed_is_read_only(kvlcc2):
+    # Setting it kept the file's service revolutions (a run at the new speed with the old
+    # rps) and took NaN: another speed is each manoeuvre's speed=.
+    ship = kvlcc2.copy()
+    with pytest.raises(AttributeError):
+        ship.approach_speed = 7.0
+    assert ship.approach_speed == kvlcc2.approach_speed
+
+
+def test_set_coefficient_message_shows_the_value(kvlcc2):
+    # Expected: Python's repr of the value given ("1e-07"; std::to_string printed 0.000000).
+    ship = kvlcc2.copy()
+    with pytest.raises(ValueError, match=r"must be negative .*got 1e-07$"):
+        ship.set_coefficient("hull.N_r", 1e-7)
+    # 0.1 + 0.2 is 0.30000000000000004 (its repr): 17 digits, not to_string's 0.300000.
+    with pytest.raises(ValueError, match=r"got 0\.30000000000000004$"):
+        ship.set_coefficient("hull.N_r", 0.1 + 0.2)
