@@ -33,6 +33,7 @@ run() {
   # The bundled ship files seed the ship-file target too (every optional section is in one).
   [ "$t" = fuzz_ship_file ] && cp data/ships/*.yaml "$corpus"/
   [ "$t" = fuzz_scenario_file ] && cp data/scenarios/*.yaml "$corpus"/
+  [ "$t" = fuzz_study_file ] && cp data/studies/*.yaml "$corpus"/
   [ -f tests/fuzz/dict/"$t".dict ] && dict=(-dict=tests/fuzz/dict/"$t".dict)
   # -timeout=1: an input that takes a second is a hang (a normal one takes well under 10 ms).
   build-fuzz/tests/fuzz/"$t" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \

@@ -21,6 +21,7 @@ mmgkit_add_fuzzer(fuzz_frt_log mmgkit_app mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_scenario_file mmgkit::estimators mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_captive_csv mmgkit::identify mmgkit::database mmgkit::simulate)
 mmgkit_add_fuzzer(fuzz_simman_captive mmgkit::identify mmgkit::database mmgkit::simulate)
+mmgkit_add_fuzzer(fuzz_study_file mmgkit_cli mmgkit::database)
 
 # `cmake --build build-fuzz --target fuzzers` builds the harnesses and only what they need.
 add_custom_target(fuzzers DEPENDS ${MMGKIT_FUZZERS})
