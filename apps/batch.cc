@@ -369,6 +369,7 @@ StudyRunner::StudyRunner(const Study& study, std::string series_dir)
     ss << in.rdbuf();
     scenario_text_ = ss.str();
   }
+  std::optional<YAML::Node> base_doc;
   for (const StudyParameter& p : s.parameters) {
     double factor = 1;
     std::string suffix;
@@ -404,13 +405,14 @@ StudyRunner::StudyRunner(const Study& study, std::string series_dir)
       if (p.kind == K::kSeed) fail("a ship coefficient is not a seed");
     } else if (p.name.rfind("scenario.", 0) == 0) {
       if (s.scenario.empty()) fail("scenario fields can be varied only in a scenario study");
-      YAML::Node doc;
-      try {
-        doc = YAML::Load(scenario_text_);
-      } catch (const YAML::Exception& e) {
-        fail("the scenario file " + study_.scenario + " is not YAML: " + e.msg);
+      if (!base_doc) {  // parsed once for all the fields
+        try {
+          base_doc = YAML::Load(scenario_text_);
+        } catch (const YAML::Exception& e) {
+          fail("the scenario file " + study_.scenario + " is not YAML: " + e.msg);
+        }
       }
-      Field(doc, p.name.substr(9), s, p);  // throws when the field's parent is missing
+      Field(*base_doc, p.name.substr(9), s, p);  // throws when the field's parent is missing
     } else {
       fail(
           "expected an option of the command (--speed), a ship coefficient (ship.hull.N_r) or "

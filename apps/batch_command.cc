@@ -269,14 +269,15 @@ int BatchCommand(const std::vector<std::string>& args) {
     }
     Barrier(ranks);
     const std::map<long, StudyRow> resumed = ReadJournals(study, journal_dir);
+    // Threads: every core of this node, shared by the ranks on it.
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int pool = threads ? threads : std::max(1, cores / ranks.local);
     std::vector<long> mine;
     for (long i = ranks.rank; i < total; i += ranks.size)
       if (!resumed.count(i)) mine.push_back(i);
     if (lead) {
       std::fprintf(stderr, "%s: %ld runs", study.name.c_str(), total);
       if (!resumed.empty()) std::fprintf(stderr, ", %zu done before (resumed)", resumed.size());
-      const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      const int pool = threads ? threads : std::max(1, cores / ranks.local);
       std::fprintf(stderr, " on %d thread%s%s\n", pool, pool == 1 ? "" : "s",
                    ranks.size > 1 ? (" x " + std::to_string(ranks.size) + " ranks").c_str() : "");
     }
@@ -317,9 +318,6 @@ int BatchCommand(const std::vector<std::string>& args) {
                      rate > 0 ? Duration(left * ranks.size / rate).c_str() : "?");
       }
     });
-    // Threads: every core of this node, shared by the ranks on it.
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int pool = threads ? threads : std::max(1, cores / ranks.local);
     std::vector<StudyRow> rows;
     try {
       rows = RunStudyRuns(runner, mine, pool, journal_dir + "/rank" + std::to_string(ranks.rank),
