@@ -36,7 +36,9 @@
 #include "mmgkit/simulate/sensitivity.h"
 #include "mmgkit/simulate/simulation.h"
 #include "mmgkit/simulate/uncertainty.h"
+#include "poster_command.h"
 #include "scenario_command.h"
+#include "serve_command.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -68,6 +70,8 @@ const char* const kUsage =
     "  validate SHIP --log LOG... -o DIR  HTML validation report over many runs (and ships)\n"
     "  batch STUDY -o DIR  many runs of one command or scenario with parameters varied (grid, "
     "random), on every core or under mpirun: one table, percentiles, exceedance probabilities\n"
+    "  poster SHIP -o FILE  wheelhouse poster and pilot card (IMO A.601(15)) as PDF or SVG\n"
+    "  serve SCENARIO  interactive simulator in the browser: rudder, telegraph, thrusters, tugs\n"
     "  estimate FILE   a complete ship file from principal particulars, with the provenance table\n"
     "  sensitivity SHIP  change of tactical diameter and overshoot per 10 % change of each "
     "coefficient\n"
@@ -685,6 +689,8 @@ int Dispatch(const std::string& command, const std::vector<std::string>& args) {
   if (command == "validate") return ValidateCommand(args);
   if (command == "identify") return Identify(args);
   if (command == "batch") return BatchCommand(args);
+  if (command == "poster") return PosterCommand(args);
+  if (command == "serve") return ServeCommand(args);
   throw UnknownCommand(command);
 }
 

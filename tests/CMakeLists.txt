@@ -24,6 +24,7 @@ add_executable(mmgkit_tests
   simulate/environment_test.cc
   simulate/uncertainty_test.cc
   simulate/replay_test.cc
+  simulate/scenario_session_test.cc
   database/ship_file_test.cc
   database/trial_log_test.cc
   database/frt_log_test.cc
@@ -47,7 +48,9 @@ add_executable(mmgkit_tests
   apps/svg_plot_test.cc
   apps/cli_test.cc
   apps/validation_test.cc
-  apps/batch_test.cc)
+  apps/batch_test.cc
+  apps/poster_test.cc
+  apps/serve_test.cc)
 target_include_directories(mmgkit_tests PRIVATE ${PROJECT_SOURCE_DIR})  # "tests/test_data.h"
 target_compile_definitions(mmgkit_tests PRIVATE
   MMGKIT_SHARED_DIR="${MMGKIT_SHARED_DIR}"
@@ -101,3 +104,24 @@ target_link_libraries(mmgkit_bench PRIVATE mmgkit_cli mmgkit::identify mmgkit::e
   benchmark::benchmark
   mmgkit_warnings)
 
+
+# The pages in headless Chromium (tests/browser, docs/testing.md): the report and the poster, and
+# the interactive simulator end to end. Skipped (exit 77) where Chromium or playwright-core is
+# missing; not in instrumented builds (presentation only, and far slower there).
+find_program(MMGKIT_NODE node)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  if(MMGKIT_NODE)
+    set(browser_dir ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+    add_test(NAME Browser.ReportAndPosterLoadWithEveryFigure
+      COMMAND ${MMGKIT_NODE} ${browser_dir}/pages.mjs $<TARGET_FILE:mmgkit>
+              ${PROJECT_BINARY_DIR}/screenshots)
+    add_test(NAME Browser.ServeOrdersSavedAndReplayedBitForBit
+      COMMAND ${MMGKIT_NODE} ${browser_dir}/serve_e2e.mjs $<TARGET_FILE:mmgkit>
+              ${PROJECT_BINARY_DIR}/screenshots)
+    set_tests_properties(Browser.ReportAndPosterLoadWithEveryFigure
+      Browser.ServeOrdersSavedAndReplayedBitForBit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+      RUN_SERIAL TRUE)
+  else()
+    message(STATUS "browser tests: node not found, not registered (install nodejs and npm)")
+  endif()
+endif()

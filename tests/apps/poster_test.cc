@@ -1,0 +1,2 @@
+// Tests being written (issue 11).
+#include <gtest/gtest.h>
