@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "mmgkit/simulate/integrator.h"
 #include "mmgkit/simulate/scenario.h"
+#include "mmgkit/simulate/scenario_session.h"
 
 namespace mmgkit {
 namespace {
@@ -313,21 +315,37 @@ class ScenarioOrders : public OrdersBase {
     const double U_ref = ScenarioReferenceSpeed(model, s);
     derivative_ = s.autopilot.derivative > 0 ? s.autopilot.derivative
                                              : 0.5 * model.ship().particulars.L_pp / U_ref;
-    const std::size_t devices = model.ship().thrusters.size();
-    const std::size_t forces = model.environment().external_forces.size();
-    for (const ScenarioOrder& o : s.orders) {
-      if (o.kind == ScenarioOrder::Kind::kTrackKeeping && s.track.waypoints.size() < 2)
-        throw std::invalid_argument("scenario order at line " + std::to_string(o.line) +
-                                    ": track keeping needs at least two waypoints");
-      const bool thruster = o.kind == ScenarioOrder::Kind::kThruster;
-      if ((thruster || o.kind == ScenarioOrder::Kind::kExternalForce) &&
-          !(o.device >= 0 && static_cast<std::size_t>(o.device) < (thruster ? devices : forces)))
-        throw std::invalid_argument("scenario order at line " + std::to_string(o.line) +
-                                    ": no such thruster or external force (device index " +
-                                    std::to_string(o.device) + ")");
-    }
+    for (const ScenarioOrder& o : s.orders) Check(model, s, o);
     UpdateSwitchTime(0);  // the orders of time 0 are given in the first BeginStep
   }
+  // Throws std::invalid_argument for an order the ship, environment or track cannot obey.
+  static void Check(const MmgModel<double>& model, const Scenario& s, const ScenarioOrder& o) {
+    if (o.kind == ScenarioOrder::Kind::kTrackKeeping && s.track.waypoints.size() < 2)
+      throw std::invalid_argument("scenario order at line " + std::to_string(o.line) +
+                                  ": track keeping needs at least two waypoints");
+    const bool thruster = o.kind == ScenarioOrder::Kind::kThruster;
+    const std::size_t devices =
+        thruster ? model.ship().thrusters.size() : model.environment().external_forces.size();
+    if ((thruster || o.kind == ScenarioOrder::Kind::kExternalForce) &&
+        !(o.device >= 0 && static_cast<std::size_t>(o.device) < devices))
+      throw std::invalid_argument("scenario order at line " + std::to_string(o.line) +
+                                  ": no such thruster or external force (device index " +
+                                  std::to_string(o.device) + ")");
+  }
+  // Room for the bookkeeping of n orders, so that Appended does not throw.
+  void Reserve(std::size_t n) {
+    fired_.reserve(n);
+    armed_.reserve(n);
+    heading_lo_.reserve(n);
+  }
+  // The scenario's orders grew by one (appended while running, checked by Check).
+  void Appended() {
+    fired_.push_back(false);
+    armed_.push_back(false);
+    heading_lo_.push_back(0);
+  }
+  // Whether the first step has begun (the orders of time 0 given).
+  bool started() const { return started_; }
   bool has_event() const { return true; }
   // The largest of the watched functions (those negative at the step's start): >= 0 once any
   // of them crosses.
@@ -754,114 +772,174 @@ double LocateEvent(const MmgModel<double>& model, const Orders& orders, const St
   return b;
 }
 
+// The integration of one run, resumable: AdvanceTo steps until a step ends at or after a given
+// time, so that a run can be advanced in real time with orders given between calls (the
+// scenario session), and Run is one call to the end. Steps are RK4, cut where the rudder
+// reaches its order, at the orders' switch times and into the engine's sub-steps; events are
+// located inside a step by bisection on the same RK4 step.
+template <class Orders>
+class Stepper {
+ public:
+  // Samples go to `th` (which must outlive the stepper); the first is recorded here. Room is
+  // reserved for the samples of `reserve_time` at most.
+  Stepper(const MmgModel<double>& model, const Approach& a, Orders& orders,
+          const Integration& integration, const char* name, const State<double>* initial,
+          TimeHistory& th, double reserve_time = kInf)
+      : model_(model), a_(a), orders_(orders), name_(name), th_(th) {
+    L_ = model.ship().particulars.L_pp;
+    if (!(integration.dt > 0)) throw std::invalid_argument("time step must be positive");
+    if (!(a.speed > 0)) throw std::invalid_argument("approach speed must be positive");
+    h_ = integration.dt;
+    max_time_ = integration.max_time > 0 ? integration.max_time : 500 * L_ / a.speed;
+    speed_limit_ = integration.speed_limit > 0 ? integration.speed_limit : 5 * a.speed;
+
+    x_ = State<double>::Zero();
+    x_[kPsi] = a.heading;
+    x_[kU] = a.speed;
+    x_[kV] = a.v;
+    x_[kDelta] = a.rudder;
+    x_[kPhi] = a.heel;
+    x_[kN] = a.n;
+    x_[kN2] = a.n;
+    if (initial) x_ = *initial;
+    // An engine-driven shaft starts in equilibrium at the approach revolutions; its governor is
+    // faster than the ship, so the step is split to keep RK4 stable (EngineSubstep).
+    if (model.engine_driven()) {
+      const EngineParameters& e = *model.ship().engine;
+      engine_ = SteadyEngineState(e, a.n, model.PropellerLoad(x_, Controls{0, a.n}).torque);
+      x_[kFuel] = engine_.fuel;
+      engine2_ = SteadyEngineState(e, a.n, model.PropellerLoad(x_, Controls{0, a.n}, 1).torque);
+      x_[kFuel2] = engine2_.fuel;
+      h_engine_ = EngineSubstep(model);
+      // A governor thousands of times faster than the step means an implausible engine (a shaft
+      // inertia near zero, say): refuse it rather than take millions of sub-steps.
+      if (!(h_engine_ >= 1e-3 * h_)) {
+        std::ostringstream os;
+        os << name << ": the engine's governor needs sub-steps of " << h_engine_
+           << " s, less than 1/1000 of the step " << h_
+           << " s; check engine.shaft_inertia and the rating (time constant 2 pi I n_MCR / (K "
+              "Q_MCR))";
+        throw SimulationError(os.str());
+      }
+    }
+    th_.name = name;
+    // At most 200 L/U of samples (a longer run grows the history as it goes).
+    th_.samples.reserve(static_cast<std::size_t>(
+                            std::min(std::min({max_time_, 200 * L_ / a.speed, reserve_time}) / h_,
+                                     static_cast<double>(kMaxSteps))) +
+                        64);
+    t_grid_ = h_;
+    Record(th_, t_, x_, orders_.controls(), model_, false);
+  }
+
+  // Steps until the time reaches `t_until` or the orders are done. It stops only where an
+  // order given next acts as the time order `at: time()` would in a run from the start
+  // (Resting()), so it may step a little beyond `t_until`. Throws SimulationError (divergence,
+  // the time limit, too many steps).
+  void AdvanceTo(double t_until) {
+    while (!orders_.done() && (t_ < t_until || !Resting())) {
+      if (t_ >= max_time_ || orders_.Lost(x_))
+        throw SimulationError(
+            NotFinished(name_, orders_, x_, a_, L_, t_ >= max_time_ ? max_time_ : t_));
+      if (++steps_ > kMaxSteps) {
+        std::ostringstream os;
+        os << name_ << " stopped after " << kMaxSteps << " steps at t = " << t_
+           << " s: the time step " << h_ << " s is too small for this run (the default is "
+           << DefaultTimeStep(model_, a_.speed) << " s)";
+        throw SimulationError(os.str());
+      }
+      orders_.BeginStep(t_, x_);
+      if (orders_.done()) {  // ended at the step's start (already aground, an end order)
+        th_.samples.back().event = true;
+        break;
+      }
+      Controls c = orders_.controls();
+      c.stopped_shaft = a_.stopped_shaft;
+      c.t = t_;  // the engine's sequence, gusts, the sea and current frames read it
+      if (model_.engine_driven()) {
+        const EngineParameters& e = *model_.ship().engine;
+        engine_.fuel = x_[kFuel];
+        if (UpdateEnginePhase(e, engine_, x_[kN], c.n, t_)) x_[kFuel] = engine_.fuel;
+        c.engine = engine_;
+        if (model_.ship().arrangement.twin_screw()) {
+          engine2_.fuel = x_[kFuel2];
+          if (UpdateEnginePhase(e, engine2_, x_[kN2], c.n, t_)) x_[kFuel2] = engine2_.fuel;
+          c.engine2 = engine2_;
+        }
+      }
+      // The rudder reaching its order is a kink in the forces: end the step there, so that RK4
+      // integrates smooth functions only and keeps its fourth order.
+      const double t_rudder = t_ + model_.steering_gear().TimeToReach(x_[kDelta], c.rudder_command);
+      const double t_next =
+          std::min({t_grid_, orders_.switch_time(),
+                    t_rudder > t_ && !orders_.autopilot() ? t_rudder : kInf, t_ + h_engine_});
+      const bool substep = t_next < t_grid_ - 1e-9 * h_ && t_next == t_ + h_engine_;
+      const double step = t_next - t_;
+      const State<double> x1 = Rk4Step(model_, x_, c, step);
+      CheckHealthy(x1, t_next, speed_limit_);
+      if (orders_.has_event()) {
+        const double g0 = orders_.Event(x_), g1 = orders_.Event(x1);
+        if (g0 < 0 && g1 >= 0) {
+          const double tau = LocateEvent(model_, orders_, x_, c, g0, step, g1);
+          x_ = tau < step ? Rk4Step(model_, x_, c, tau) : x1;
+          t_ += tau;
+          orders_.OnEvent(t_, x_);
+          Record(th_, t_, x_, orders_.controls(), model_, true);
+          if (t_ >= t_grid_ - 1e-9 * h_) t_grid_ += h_;
+          // A time order at or before the end planned for this step would have cut it there
+          // and moved the event (or put it after a step of one ulp, at the event's time).
+          settled_ = std::max({settled_, t_next, std::nextafter(t_, kInf)});
+          continue;
+        }
+      }
+      x_ = x1;
+      t_ = t_next;
+      if (t_ >= t_grid_ - 1e-9 * h_) t_grid_ += h_;
+      const bool marked = t_ >= orders_.switch_time() && orders_.OnSwitchTime(t_);
+      if (!substep || marked) Record(th_, t_, x_, orders_.controls(), model_, marked);
+    }
+  }
+
+  // Where an order may be given as a time order at time(): past every step end an event cut
+  // short (a time order there would have planned that step differently) and at a recorded
+  // sample (not an engine sub-step's end).
+  bool Resting() const { return t_ >= settled_ && th_.samples.back().t == t_; }
+
+  // After the orders switched at time() (orders given there by OnSwitchTime, `marked`: an event
+  // sample): the sample at time() as a run from the start records it, once, with the controls
+  // now in force.
+  void Rerecord(bool marked) {
+    if (th_.samples.back().t == t_) {
+      marked = marked || th_.samples.back().event;
+      th_.samples.pop_back();
+    } else if (!marked) {
+      return;
+    }
+    Record(th_, t_, x_, orders_.controls(), model_, marked);
+  }
+
+  double time() const { return t_; }
+
+ private:
+  const MmgModel<double>& model_;
+  const Approach a_;
+  Orders& orders_;
+  const char* name_;
+  TimeHistory& th_;
+  double L_ = 0, h_ = 0, max_time_ = 0, speed_limit_ = 0, h_engine_ = kInf;
+  State<double> x_;
+  double t_ = 0, t_grid_ = 0, settled_ = 0;
+  std::size_t steps_ = 0;
+  EngineState engine_, engine2_;
+};
+
 template <class Orders>
 TimeHistory Run(const MmgModel<double>& model, const Approach& a, Orders& orders,
                 const Integration& integration, const char* name,
                 const State<double>* initial = nullptr) {
-  const double L = model.ship().particulars.L_pp;
-  if (!(integration.dt > 0)) throw std::invalid_argument("time step must be positive");
-  if (!(a.speed > 0)) throw std::invalid_argument("approach speed must be positive");
-  const double h = integration.dt;
-  const double max_time = integration.max_time > 0 ? integration.max_time : 500 * L / a.speed;
-  const double speed_limit = integration.speed_limit > 0 ? integration.speed_limit : 5 * a.speed;
-
-  State<double> x = State<double>::Zero();
-  x[kPsi] = a.heading;
-  x[kU] = a.speed;
-  x[kV] = a.v;
-  x[kDelta] = a.rudder;
-  x[kPhi] = a.heel;
-  x[kN] = a.n;
-  x[kN2] = a.n;
-  if (initial) x = *initial;
-  // An engine-driven shaft starts in equilibrium at the approach revolutions; its governor is
-  // faster than the ship, so the step is split to keep RK4 stable (EngineSubstep).
-  EngineState engine, engine2;
-  double h_engine = kInf;
-  if (model.engine_driven()) {
-    const EngineParameters& e = *model.ship().engine;
-    engine = SteadyEngineState(e, a.n, model.PropellerLoad(x, Controls{0, a.n}).torque);
-    x[kFuel] = engine.fuel;
-    engine2 = SteadyEngineState(e, a.n, model.PropellerLoad(x, Controls{0, a.n}, 1).torque);
-    x[kFuel2] = engine2.fuel;
-    h_engine = EngineSubstep(model);
-    // A governor thousands of times faster than the step means an implausible engine (a shaft
-    // inertia near zero, say): refuse it rather than take millions of sub-steps.
-    if (!(h_engine >= 1e-3 * h)) {
-      std::ostringstream os;
-      os << name << ": the engine's governor needs sub-steps of " << h_engine
-         << " s, less than 1/1000 of the step " << h
-         << " s; check engine.shaft_inertia and the rating (time constant 2 pi I n_MCR / (K "
-            "Q_MCR))";
-      throw SimulationError(os.str());
-    }
-  }
   TimeHistory th;
-  th.name = name;
-  th.samples.reserve(static_cast<std::size_t>(std::min(std::min(max_time, 200 * L / a.speed) / h,
-                                                       static_cast<double>(kMaxSteps))) +
-                     64);
-  double t = 0, t_grid = h;
-  Record(th, t, x, orders.controls(), model, false);
-
-  std::size_t steps = 0;
-  while (!orders.done()) {
-    if (t >= max_time || orders.Lost(x))
-      throw SimulationError(NotFinished(name, orders, x, a, L, t >= max_time ? max_time : t));
-    if (++steps > kMaxSteps) {
-      std::ostringstream os;
-      os << name << " stopped after " << kMaxSteps << " steps at t = " << t << " s: the time step "
-         << h << " s is too small for this run (the default is " << DefaultTimeStep(model, a.speed)
-         << " s)";
-      throw SimulationError(os.str());
-    }
-    orders.BeginStep(t, x);
-    if (orders.done()) {  // ended at the step's start (already aground, an end order)
-      th.samples.back().event = true;
-      break;
-    }
-    Controls c = orders.controls();
-    c.stopped_shaft = a.stopped_shaft;
-    c.t = t;  // the engine's sequence, gusts, the sea and current frames read it
-    if (model.engine_driven()) {
-      const EngineParameters& e = *model.ship().engine;
-      engine.fuel = x[kFuel];
-      if (UpdateEnginePhase(e, engine, x[kN], c.n, t)) x[kFuel] = engine.fuel;
-      c.engine = engine;
-      if (model.ship().arrangement.twin_screw()) {
-        engine2.fuel = x[kFuel2];
-        if (UpdateEnginePhase(e, engine2, x[kN2], c.n, t)) x[kFuel2] = engine2.fuel;
-        c.engine2 = engine2;
-      }
-    }
-    // The rudder reaching its order is a kink in the forces: end the step there, so that RK4
-    // integrates smooth functions only and keeps its fourth order.
-    const double t_rudder = t + model.steering_gear().TimeToReach(x[kDelta], c.rudder_command);
-    const double t_next =
-        std::min({t_grid, orders.switch_time(),
-                  t_rudder > t && !orders.autopilot() ? t_rudder : kInf, t + h_engine});
-    const bool substep = t_next < t_grid - 1e-9 * h && t_next == t + h_engine;
-    const double step = t_next - t;
-    const State<double> x1 = Rk4Step(model, x, c, step);
-    CheckHealthy(x1, t_next, speed_limit);
-    if (orders.has_event()) {
-      const double g0 = orders.Event(x), g1 = orders.Event(x1);
-      if (g0 < 0 && g1 >= 0) {
-        const double tau = LocateEvent(model, orders, x, c, g0, step, g1);
-        x = tau < step ? Rk4Step(model, x, c, tau) : x1;
-        t += tau;
-        orders.OnEvent(t, x);
-        Record(th, t, x, orders.controls(), model, true);
-        if (t >= t_grid - 1e-9 * h) t_grid += h;
-        continue;
-      }
-    }
-    x = x1;
-    t = t_next;
-    if (t >= t_grid - 1e-9 * h) t_grid += h;
-    const bool marked = t >= orders.switch_time() && orders.OnSwitchTime(t);
-    if (!substep || marked) Record(th, t, x, orders.controls(), model, marked);
-  }
+  Stepper<Orders> stepper(model, a, orders, integration, name, initial, th);
+  stepper.AdvanceTo(kInf);
   return th;
 }
 
@@ -977,36 +1055,156 @@ double ScenarioTimeStep(const MmgModel<double>& model, const Scenario& s) {
   return s.dt > 0 ? s.dt : std::min(DefaultTimeStep(model, ScenarioReferenceSpeed(model, s)), 1.0);
 }
 
-ScenarioRun SimulateScenario(const MmgModel<double>& model, const Scenario& scenario,
-                             double initial_n, double rated_n) {
+namespace {
+// A scenario's run set up: its approach (the reference speed, the initial revolutions), step,
+// time limit, divergence limit and initial state.
+struct ScenarioStart {
+  Approach a;
+  Integration in;
+  State<double> x;
+};
+
+ScenarioStart StartOf(const MmgModel<double>& model, const Scenario& scenario, double initial_n) {
   const Particulars& p = model.ship().particulars;
   if (!(scenario.duration > 0)) throw std::invalid_argument("a scenario needs a positive duration");
   const ScenarioInitial& i = scenario.initial;
   const double U_ref = ScenarioReferenceSpeed(model, scenario);
-  Approach a{U_ref, initial_n, i.heading};
-  Integration in;
-  in.dt = ScenarioTimeStep(model, scenario);
-  in.max_time = scenario.duration * (1 + 1e-9) + in.dt;
+  ScenarioStart st{Approach{U_ref, initial_n, i.heading}, Integration{}, State<double>::Zero()};
+  st.in.dt = ScenarioTimeStep(model, scenario);
+  st.in.max_time = scenario.duration * (1 + 1e-9) + st.in.dt;
   // Divergence: faster than Fn = 0.5 (beyond any displacement ship) or 5 times the reference.
-  in.speed_limit = std::max(5 * U_ref, 0.5 * std::sqrt(kStandardGravity * p.L_pp));
-  State<double> x = MotionState(i.x, i.y, i.heading, i.u, i.v, i.r);
-  x[kDelta] = std::clamp(i.rudder, -p.rudder_max, p.rudder_max);
-  x[kN] = initial_n;
-  x[kN2] = initial_n;
+  st.in.speed_limit = std::max(5 * U_ref, 0.5 * std::sqrt(kStandardGravity * p.L_pp));
+  st.x = MotionState(i.x, i.y, i.heading, i.u, i.v, i.r);
+  st.x[kDelta] = std::clamp(i.rudder, -p.rudder_max, p.rudder_max);
+  st.x[kN] = initial_n;
+  st.x[kN2] = initial_n;
+  return st;
+}
+
+// Restricted-water quantities at a recorded state.
+WaterSample WaterAt(const MmgModel<double>& model, const Sample& s) {
+  const Particulars& p = model.ship().particulars;
+  const State<double> xs = MotionState(s.x, s.y, s.psi, s.u, s.v, s.r);
+  const BankDistances b = model.BanksAt(xs);
+  const double h = model.DepthAt(xs);
+  const Squat sq = model.SquatAtState(xs, b);
+  return {h,
+          std::isfinite(h) ? h - p.d - sq.max_squat : kInf,
+          sq.max_squat,
+          sq.Fnh,
+          b.clearance,
+          BankDistanceParameter(b, p.B)};
+}
+}  // namespace
+
+ScenarioRun SimulateScenario(const MmgModel<double>& model, const Scenario& scenario,
+                             double initial_n, double rated_n) {
+  const ScenarioStart st = StartOf(model, scenario, initial_n);
   ScenarioRun run;
   ScenarioOrders orders(model, scenario, initial_n, rated_n, run);
-  run.history = Run(model, a, orders, in, "scenario", &x);
+  run.history = Run(model, st.a, orders, st.in, "scenario", &st.x);
   run.history.name = scenario.name;
   // Restricted-water quantities along the track, from the recorded states.
-  for (const Sample& s : run.history.samples) {
-    const State<double> xs = MotionState(s.x, s.y, s.psi, s.u, s.v, s.r);
-    const BankDistances b = model.BanksAt(xs);
-    const double h = model.DepthAt(xs);
-    const Squat sq = model.SquatAtState(xs, b);
-    run.water.push_back({h, std::isfinite(h) ? h - p.d - sq.max_squat : kInf, sq.max_squat, sq.Fnh,
-                         b.clearance, BankDistanceParameter(b, p.B)});
-  }
+  for (const Sample& s : run.history.samples) run.water.push_back(WaterAt(model, s));
   return run;
 }
+
+// The session is a scenario run whose stepper is advanced in pieces. An order given at time()
+// is appended to the scenario as `at: time()` and given as a run from the start gives it: that
+// run's steps end where the session's did (the stepper rests only where no step was planned
+// beyond time(), Stepper::Resting), its step ending at time() is followed by OnSwitchTime, which
+// gives the order, and its sample there is recorded once, with the new controls and marked.
+struct ScenarioSession::Impl {
+  Impl(const MmgModel<double>& m, Scenario s, double initial_n, double rated_n)
+      : model(m),
+        rated_n(rated_n),
+        scenario(std::move(s)),
+        start(StartOf(model, scenario, initial_n)),
+        orders(model, scenario, initial_n, rated_n, run),
+        // An hour of samples at first: a live session's duration is long, its end unknown.
+        stepper(model, start.a, orders, start.in, "scenario", &start.x, run.history, 3600) {
+    run.history.name = scenario.name;
+    SyncWater();
+  }
+  // The water at the samples recorded since the last call.
+  void SyncWater() {
+    const std::vector<Sample>& samples = run.history.samples;
+    for (std::size_t i = run.water.size(); i < samples.size(); ++i)
+      run.water.push_back(WaterAt(model, samples[i]));
+  }
+  bool ended() const { return failed || orders.done(); }
+  // Why it ended, for a refused order.
+  std::string EndReason() const {
+    return failed                   ? "it failed: " + *failed
+           : run.end_reason.empty() ? std::string("its orders are done")
+                                    : run.end_reason;
+  }
+
+  const MmgModel<double>& model;
+  double rated_n;
+  Scenario scenario;
+  ScenarioStart start;
+  ScenarioRun run;
+  ScenarioOrders orders;
+  Stepper<ScenarioOrders> stepper;
+  std::optional<std::string> failed;  // the error that ended it (divergence)
+};
+
+ScenarioSession::ScenarioSession(const MmgModel<double>& model, Scenario scenario, double initial_n,
+                                 double rated_n)
+    : impl_(std::make_unique<Impl>(model, std::move(scenario), initial_n, rated_n)) {}
+
+ScenarioSession::~ScenarioSession() = default;
+
+bool ScenarioSession::AdvanceTo(double t_until) {
+  Impl& s = *impl_;
+  if (s.ended()) return false;
+  try {
+    s.stepper.AdvanceTo(t_until);
+  } catch (const std::exception& e) {
+    s.failed = e.what();
+    s.SyncWater();
+    throw;
+  }
+  s.SyncWater();
+  return !s.ended();
+}
+
+void ScenarioSession::Give(ScenarioOrder order) {
+  Impl& s = *impl_;
+  if (s.ended()) throw std::invalid_argument("the scenario has ended (" + s.EndReason() + ")");
+  const double t = s.stepper.time();
+  order.when = OrderTrigger{};
+  order.when.kind = OrderTrigger::Kind::kTime;
+  order.when.time = t;
+  ScenarioOrders::Check(s.model, s.scenario, order);
+  // As `mmgkit run` refuses one in the order log (apps/scenario_command.cc).
+  if (order.kind == ScenarioOrder::Kind::kTelegraph && !(s.rated_n > 0))
+    throw std::invalid_argument(
+        "a telegraph order needs the ship's rated revolutions (an engine or the service "
+        "revolutions); order revolutions instead");
+  // Capacity first: nothing below throws, so a failure leaves the session as it was.
+  s.scenario.orders.reserve(s.scenario.orders.size() + 1);
+  s.orders.Reserve(s.scenario.orders.size() + 1);
+  s.run.events.reserve(s.run.events.size() + 1);
+  s.scenario.orders.push_back(order);
+  s.orders.Appended();
+  // Before the first step the order is one of time 0, given in the first BeginStep as in a run
+  // from the start. Later a run from the start ends a step at t (its switch time) and gives it
+  // in OnSwitchTime(t), with any other time order due then; the session's step ending at t may
+  // have called OnSwitchTime(t) already (for orders due then): those are fired, so this call
+  // gives this order only, as the one call of that run gives all of them in their order.
+  if (!s.orders.started()) return;
+  const bool marked = s.orders.OnSwitchTime(t);
+  s.stepper.Rerecord(marked);
+  // The sample at t re-recorded (the same state: the same water) or recorded now.
+  s.run.water.resize(std::min(s.run.water.size(), s.run.history.samples.size() - 1));
+  s.SyncWater();
+}
+
+double ScenarioSession::time() const { return impl_->stepper.time(); }
+bool ScenarioSession::ended() const { return impl_->ended(); }
+const Scenario& ScenarioSession::scenario() const { return impl_->scenario; }
+const ScenarioRun& ScenarioSession::run() const { return impl_->run; }
 
 }  // namespace mmgkit
