@@ -11,7 +11,7 @@ find_package(Threads REQUIRED)
 # process, and the Python package links them for its scenario and batch functions.
 add_library(mmgkit_cli STATIC commands.cc cli.cc manoeuvre_commands.cc scenario_command.cc
   check_helm_command.cc compare_command.cc batch.cc batch_summary.cc batch_command.cc
-  poster_command.cc serve_command.cc)
+  poster.cc poster_command.cc serve_command.cc)
 target_include_directories(mmgkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mmgkit_cli PRIVATE
   MMGKIT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -23,7 +23,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(mmgkit_cli PUBLIC mmgkit_app mmgkit::identify mmgkit::estimators
   mmgkit::database mmgkit::simulate Boost::program_options Threads::Threads
-  PRIVATE mmgkit_warnings PkgConfig::CAIRO PkgConfig::HTTPLIB)
+  PRIVATE mmgkit_warnings PkgConfig::CAIRO)
+target_link_libraries(mmgkit_cli PRIVATE PkgConfig::HTTPLIB)
 # MPI is optional: without it `mmgkit batch` runs on the threads of one process only.
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; not the deprecated C++ bindings (libmpi_cxx)
 find_package(MPI COMPONENTS CXX QUIET)
