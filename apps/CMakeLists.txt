@@ -11,7 +11,7 @@ find_package(Threads REQUIRED)
 # process, and the Python package links them for its scenario and batch functions.
 add_library(mmgkit_cli STATIC commands.cc cli.cc manoeuvre_commands.cc scenario_command.cc
   check_helm_command.cc compare_command.cc batch.cc batch_summary.cc batch_command.cc
-  poster.cc poster_command.cc serve_command.cc)
+  poster.cc poster_command.cc serve_command.cc serve_server.cc ${CMAKE_CURRENT_BINARY_DIR}/serve_assets.cc)
 target_include_directories(mmgkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mmgkit_cli PRIVATE
   MMGKIT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -24,7 +24,20 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(mmgkit_cli PUBLIC mmgkit_app mmgkit::identify mmgkit::estimators
   mmgkit::database mmgkit::simulate Boost::program_options Threads::Threads
   PRIVATE mmgkit_warnings PkgConfig::CAIRO)
-target_link_libraries(mmgkit_cli PRIVATE PkgConfig::HTTPLIB)
+# mmgkit serve: the page's files (apps/serve/) embedded in the binary, regenerated when they
+# change (CONFIGURE_DEPENDS: a file added there re-runs the glob); yaml-cpp locates the scenario
+# file's top-level keys for the order log.
+file(GLOB MMGKIT_SERVE_ASSETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serve/*.html
+  ${CMAKE_CURRENT_SOURCE_DIR}/serve/*.js ${CMAKE_CURRENT_SOURCE_DIR}/serve/*.css)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/serve_assets.cc
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/serve_assets.cc
+    "-DASSETS=${MMGKIT_SERVE_ASSETS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/serve_assets.cmake
+  DEPENDS ${MMGKIT_SERVE_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/serve_assets.cmake
+  COMMENT "Embedding the mmgkit serve page" VERBATIM)
+target_link_libraries(mmgkit_cli PRIVATE yaml-cpp)
+# Public: a program using httplib beside it (the tests' httplib::Client) must be compiled with
+# the same CPPHTTPLIB_* definitions as the library Debian built.
+target_link_libraries(mmgkit_cli PUBLIC PkgConfig::HTTPLIB)
 # MPI is optional: without it `mmgkit batch` runs on the threads of one process only.
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; not the deprecated C++ bindings (libmpi_cxx)
 find_package(MPI COMPONENTS CXX QUIET)

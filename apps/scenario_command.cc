@@ -1,6 +1,7 @@
 #include "scenario_command.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -51,73 +52,13 @@ Extremes FindExtremes(const ScenarioRun& run) {
   return e;
 }
 
-std::string Csv(const ScenarioRun& run) {
-  std::ostringstream os;
-  os << "t_s,x_m,y_m,psi_deg,u_m_s,v_m_s,r_deg_s,delta_deg,rudder_command_deg,n_rpm,phi_deg,"
-        "depth_m,under_keel_m,squat_m,Fnh,bank_clearance_m,y_B\n";
-  char buf[512];
-  const auto num = [](double v) {
-    char b[32];
-    if (std::isfinite(v))
-      std::snprintf(b, sizeof b, "%.6g", v);
-    else
-      std::snprintf(b, sizeof b, "%s", "");  // deep water, no bank: empty
-    return std::string(b);
-  };
-  for (std::size_t i = 0; i < run.history.samples.size(); ++i) {
-    const Sample& s = run.history.samples[i];
-    const WaterSample& w = run.water[i];
-    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,", s.t,
-                  s.x, s.y, s.psi / kDeg, s.u, s.v, s.r / kDeg, s.delta / kDeg,
-                  s.rudder_command / kDeg, s.n * 60, s.phi / kDeg);
-    os << buf << num(w.depth) << "," << num(w.under_keel) << "," << num(w.squat) << ","
-       << num(w.Fnh) << "," << num(w.bank_clearance) << "," << num(w.y_B) << "\n";
-  }
-  return os.str();
-}
-
-// The contour h = level of a depth grid by marching squares, as segments of one polyline broken
-// by NaN points (plot axes: east, north).
+// The contour as a series of segments broken by NaN points (plot axes: east, north).
 Series DepthContour(const DepthGrid& g, double level) {
   Series s;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto add = [&](double x0, double y0, double x1, double y1) {
-    s.x.insert(s.x.end(), {y0, y1, nan});
-    s.y.insert(s.y.end(), {x0, x1, nan});
-  };
-  for (int i = 0; i + 1 < g.nx; ++i) {
-    for (int j = 0; j + 1 < g.ny; ++j) {
-      // Corners counter-clockwise: (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1).
-      const int ci[4] = {i, i + 1, i + 1, i}, cj[4] = {j, j, j + 1, j + 1};
-      double px[4], py[4];
-      int n = 0;
-      for (int e = 0; e < 4; ++e) {
-        const int a = e, b = (e + 1) % 4;
-        const double ha = g.h[static_cast<std::size_t>(ci[a]) * g.ny + cj[a]] - level;
-        const double hb = g.h[static_cast<std::size_t>(ci[b]) * g.ny + cj[b]] - level;
-        if ((ha < 0) == (hb < 0)) continue;
-        const double f = ha / (ha - hb);
-        px[n] = g.x0 + g.dx * (ci[a] + f * (ci[b] - ci[a]));
-        py[n] = g.y0 + g.dy * (cj[a] + f * (cj[b] - cj[a]));
-        ++n;
-      }
-      if (n == 4) {
-        // A saddle: the cell centre's side (the mean of the corners, as the bilinear depth
-        // there) says which crossings join.
-        double centre = 0;
-        for (int e = 0; e < 4; ++e) centre += g.h[static_cast<std::size_t>(ci[e]) * g.ny + cj[e]];
-        const bool c1_side = g.h[static_cast<std::size_t>(ci[1]) * g.ny + cj[1]] < level;
-        if ((centre / 4 < level) == c1_side) {
-          add(px[3], py[3], px[0], py[0]);
-          add(px[1], py[1], px[2], py[2]);
-        } else {
-          add(px[0], py[0], px[1], py[1]);
-          add(px[2], py[2], px[3], py[3]);
-        }
-      } else if (n == 2) {
-        add(px[0], py[0], px[1], py[1]);
-      }
-    }
+  for (const std::array<double, 4>& c : DepthContourSegments(g, level)) {
+    s.x.insert(s.x.end(), {c[1], c[3], nan});
+    s.y.insert(s.y.end(), {c[0], c[2], nan});
   }
   return s;
 }
@@ -265,41 +206,93 @@ nlohmann::json EnvironmentJson(const Environment& env) {
 
 }  // namespace
 
-int ScenarioCommand(const std::vector<std::string>& args) {
-  po::options_description o(
-      "mmgkit run SCENARIO [options]\nrun a scenario file: a ship in shallow water, channels, with "
-      "thrusters, tugs and timed or conditional orders (docs/scenario_file.md)",
-      HelpWidth(), HelpWidth() / 2);
-  auto add = o.add_options();
-  add("help,h", "show this help");
-  add("scenario", po::value<std::string>(),
-      "scenario file (YAML, mmgkit-scenario/1) or a bundled one: canal_transit, berthing, "
-      "car_carrier_beam_wind, tanker_course_keeping, tanker_port_entry");
-  add("history-svg", po::value<std::string>(),
-      "write the under-keel and bank clearances and the speed against time as SVG");
-  add("statistics-from", po::value<double>(),
-      "start of the course-keeping statistics [s] (default: the autopilot's first step plus a "
-      "tenth of the window, to leave out the transient)");
-  add("statistics-to", po::value<double>(),
-      "end of the course-keeping statistics [s] (default: the first order after the autopilot's "
-      "that changes the engine, thrusters or tugs, else the end of the run)");
-  o.add(OutputOptions()).add(EstimationOptions());
-  const auto parsed = ParseOrHelp(args, o, "scenario");
-  if (!parsed) return 0;
-  const po::variables_map& vm = *parsed;
-  if (!vm.count("scenario")) throw UsageError("missing SCENARIO (a scenario file)");
-  const std::string scenario_path =
-      ResolveBundled(vm["scenario"].as<std::string>(), "scenarios", "scenario");
-  const Capture* capture = CurrentCapture();
-  ScenarioFile sf = capture && capture->scenario_path == scenario_path
-                        ? ParseScenarioFile(capture->scenario_text, scenario_path)
-                        : ReadScenarioFile(scenario_path);
-  ShipFile ship = LoadShipFrom(sf.scenario.ship, vm);
+std::string ShortestNumber(double v) {
+  char b[32];
+  const std::to_chars_result r = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, r.ptr);
+}
+
+std::string ScenarioCsv(const ScenarioRun& run, bool exact) {
+  std::ostringstream os;
+  os << "t_s,x_m,y_m,psi_deg,u_m_s,v_m_s,r_deg_s,delta_deg,rudder_command_deg,n_rpm,phi_deg,"
+        "depth_m,under_keel_m,squat_m,Fnh,bank_clearance_m,y_B\n";
+  // Deep water, no bank: empty.
+  const auto num = [exact](double v) {
+    if (!std::isfinite(v)) return std::string();
+    if (exact) return ShortestNumber(v);
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return std::string(b);
+  };
+  for (std::size_t i = 0; i < run.history.samples.size(); ++i) {
+    const Sample& s = run.history.samples[i];
+    const WaterSample& w = run.water[i];
+    for (double v : {s.t, s.x, s.y, s.psi / kDeg, s.u, s.v, s.r / kDeg, s.delta / kDeg,
+                     s.rudder_command / kDeg, s.n * 60, s.phi / kDeg})
+      os << num(v) << ",";
+    os << num(w.depth) << "," << num(w.under_keel) << "," << num(w.squat) << "," << num(w.Fnh)
+       << "," << num(w.bank_clearance) << "," << num(w.y_B) << "\n";
+  }
+  return os.str();
+}
+
+std::vector<std::array<double, 4>> DepthContourSegments(const DepthGrid& g, double level) {
+  std::vector<std::array<double, 4>> s;
+  const auto add = [&](double x0, double y0, double x1, double y1) {
+    s.push_back({x0, y0, x1, y1});
+  };
+  for (int i = 0; i + 1 < g.nx; ++i) {
+    for (int j = 0; j + 1 < g.ny; ++j) {
+      // Corners counter-clockwise: (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1).
+      const int ci[4] = {i, i + 1, i + 1, i}, cj[4] = {j, j, j + 1, j + 1};
+      double px[4], py[4];
+      int n = 0;
+      for (int e = 0; e < 4; ++e) {
+        const int a = e, b = (e + 1) % 4;
+        const double ha = g.h[static_cast<std::size_t>(ci[a]) * g.ny + cj[a]] - level;
+        const double hb = g.h[static_cast<std::size_t>(ci[b]) * g.ny + cj[b]] - level;
+        if ((ha < 0) == (hb < 0)) continue;
+        const double f = ha / (ha - hb);
+        px[n] = g.x0 + g.dx * (ci[a] + f * (ci[b] - ci[a]));
+        py[n] = g.y0 + g.dy * (cj[a] + f * (cj[b] - cj[a]));
+        ++n;
+      }
+      if (n == 4) {
+        // A saddle: the cell centre's side (the mean of the corners, as the bilinear depth
+        // there) says which crossings join.
+        double centre = 0;
+        for (int e = 0; e < 4; ++e) centre += g.h[static_cast<std::size_t>(ci[e]) * g.ny + cj[e]];
+        const bool c1_side = g.h[static_cast<std::size_t>(ci[1]) * g.ny + cj[1]] < level;
+        if ((centre / 4 < level) == c1_side) {
+          add(px[3], py[3], px[0], py[0]);
+          add(px[1], py[1], px[2], py[2]);
+        } else {
+          add(px[0], py[0], px[1], py[1]);
+          add(px[2], py[2], px[3], py[3]);
+        }
+      } else if (n == 2) {
+        add(px[0], py[0], px[1], py[1]);
+      }
+    }
+  }
+  return s;
+}
+
+ScenarioSetup SetUpScenario(const std::string& scenario_path, const std::string* scenario_text,
+                            const po::variables_map& vm) {
+  ScenarioSetup setup;
+  setup.file = scenario_text ? ParseScenarioFile(*scenario_text, scenario_path)
+                             : ReadScenarioFile(scenario_path);
+  ScenarioFile& sf = setup.file;
+  setup.ship = LoadShipFrom(sf.scenario.ship, vm);
+  ShipFile& ship = setup.ship;
   ResolveThrusters(sf, ship.ship);
   Scenario& sc = sf.scenario;
   const Particulars& p = ship.ship.particulars;
   Environment& env = sc.environment;
-  std::vector<std::string> warnings = ship.warnings;
+  std::vector<std::string>& warnings = setup.warnings;
+  warnings = ship.warnings;
+  setup.ship_warnings = warnings.size();
   if (!env.deep()) {
     env.depth_factors = ShallowWaterTable(p);
     double shallowest = env.depth;
@@ -324,21 +317,19 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   } catch (const UsageError& e) {
     throw InputError(sf.path, 0, 0, "environment.waves", e.what());
   }
-  const bool has_from = vm.count("statistics-from") > 0, has_to = vm.count("statistics-to") > 0;
-  if (has_from && has_to &&
-      !(vm["statistics-from"].as<double>() < vm["statistics-to"].as<double>()))
-    throw UsageError("--statistics-from must come before --statistics-to");
   if (!env.wind.calm() && !ship.ship.wind.given())
     throw InputError(sf.path, 0, 0, "environment.wind",
                      "the scenario has wind but the ship file " + ship.path +
                          " has no wind section (the ship's above-water areas)");
-  const MmgModel<double> model(ship.ship, env);
+  setup.model = std::make_unique<MmgModel<double>>(ship.ship, env);
+  const MmgModel<double>& model = *setup.model;
   // Calm water (depth and current kept) for the revolutions of the initial speed and the
   // course-keeping reference.
   Environment calm_env = env;
   calm_env.wind = Wind();
   calm_env.waves = Waves();
-  const MmgModel<double> calm(ship.ship, calm_env);
+  setup.calm = std::make_unique<MmgModel<double>>(ship.ship, calm_env);
+  const MmgModel<double>& calm = *setup.calm;
   if (!env.waves.calm() && model.wave_energy_outside_table() > 0.05)
     warnings.push_back("waves: " + Fixed(100 * model.wave_energy_outside_table(), 1, 1) +
                        " % of the sea's variance lies outside the drift table's wave lengths "
@@ -356,8 +347,9 @@ int ScenarioCommand(const std::vector<std::string>& args) {
           "1.07 < h/T <= 2): its coefficients are those of the nearest tested hull");
   }
   // Revolutions at the start: given, else those that hold the initial surge speed.
-  double n0 = 0;
-  std::string n0_source = "given";
+  double& n0 = setup.initial_n;
+  std::string& n0_source = setup.initial_n_source;
+  n0_source = "given";
   if (sc.initial.n) {
     n0 = *sc.initial.n;
   } else if (sc.initial.u > 0) {
@@ -368,7 +360,7 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   }
   // The revolutions the telegraph's fractions refer to: the engine's rated, else the ship file's
   // service revolutions taken as full ahead.
-  double rated_n = 0;
+  double& rated_n = setup.rated_n;
   if (model.engine_driven())
     rated_n = ship.ship.engine->rated_n;
   else if (ship.propeller_revolutions)
@@ -391,6 +383,55 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   }
   if (!model.engine_driven() && !sc.orders.empty())
     warnings.push_back("the revolutions change at once to each order (no engine model)");
+  return setup;
+}
+
+int ScenarioCommand(const std::vector<std::string>& args) {
+  po::options_description o(
+      "mmgkit run SCENARIO [options]\nrun a scenario file: a ship in shallow water, channels, with "
+      "thrusters, tugs and timed or conditional orders (docs/scenario_file.md)",
+      HelpWidth(), HelpWidth() / 2);
+  auto add = o.add_options();
+  add("help,h", "show this help");
+  add("scenario", po::value<std::string>(),
+      "scenario file (YAML, mmgkit-scenario/1) or a bundled one: canal_transit, berthing, "
+      "car_carrier_beam_wind, tanker_course_keeping, tanker_port_entry");
+  add("history-svg", po::value<std::string>(),
+      "write the under-keel and bank clearances and the speed against time as SVG");
+  add("statistics-from", po::value<double>(),
+      "start of the course-keeping statistics [s] (default: the autopilot's first step plus a "
+      "tenth of the window, to leave out the transient)");
+  add("statistics-to", po::value<double>(),
+      "end of the course-keeping statistics [s] (default: the first order after the autopilot's "
+      "that changes the engine, thrusters or tugs, else the end of the run)");
+  add("exact",
+      "write the --csv numbers as the shortest text that reads back as the same double, for "
+      "byte comparisons (a replayed `mmgkit serve` log against its /api/history.csv)");
+  o.add(OutputOptions()).add(EstimationOptions());
+  const auto parsed = ParseOrHelp(args, o, "scenario");
+  if (!parsed) return 0;
+  const po::variables_map& vm = *parsed;
+  if (!vm.count("scenario")) throw UsageError("missing SCENARIO (a scenario file)");
+  const std::string scenario_path =
+      ResolveBundled(vm["scenario"].as<std::string>(), "scenarios", "scenario");
+  const bool has_from = vm.count("statistics-from") > 0, has_to = vm.count("statistics-to") > 0;
+  if (has_from && has_to &&
+      !(vm["statistics-from"].as<double>() < vm["statistics-to"].as<double>()))
+    throw UsageError("--statistics-from must come before --statistics-to");
+  const Capture* capture = CurrentCapture();
+  ScenarioSetup setup = SetUpScenario(
+      scenario_path,
+      capture && capture->scenario_path == scenario_path ? &capture->scenario_text : nullptr, vm);
+  const ScenarioFile& sf = setup.file;
+  const ShipFile& ship = setup.ship;
+  const Scenario& sc = sf.scenario;
+  const Particulars& p = ship.ship.particulars;
+  const Environment& env = sc.environment;
+  const MmgModel<double>& model = *setup.model;
+  const MmgModel<double>& calm = *setup.calm;
+  const double n0 = setup.initial_n, rated_n = setup.rated_n;
+  const std::string& n0_source = setup.initial_n_source;
+  std::vector<std::string> warnings = setup.warnings;
 
   const ScenarioRun run = SimulateScenario(model, sc, n0, rated_n);
   if (Capture* c = CurrentCapture(); c && c->keep_history) c->history = run.history;
@@ -554,7 +595,8 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   for (const std::string& w : warnings) text << "  warning: " << w << "\n";
 
   OutputSet out;
-  if (vm.count("csv")) out.Add(vm["csv"].as<std::string>(), Csv(run));
+  if (vm.count("csv"))
+    out.Add(vm["csv"].as<std::string>(), ScenarioCsv(run, vm.count("exact") > 0));
   if (vm.count("svg"))
     out.Add(vm["svg"].as<std::string>(),
             Svg(run, sc, p.L_pp, p.B, ship.name + ": " + sc.name, p.d));
