@@ -259,7 +259,8 @@ int Standard(const std::vector<std::string>& args) {
   if (!parsed) return 0;
   const po::variables_map& vm = *parsed;
   Setup s = Prepare(vm);
-  const RunContext& c = s.context;
+  RunContext c = s.context;
+  c.file = &s.file;  // the report's particulars and coefficients with their provenance
   const fs::path dir = vm.count("output") ? fs::path(vm["output"].as<std::string>())
                                           : fs::path("mmgkit-output") / PortableName(s.file.name);
 

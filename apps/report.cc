@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <iterator>
 #include <sstream>
+#include <stdexcept>
 
 #include "format.h"
 #include "mmgkit/app/svg_plot.h"
@@ -147,8 +150,23 @@ ImoOverall AddStandardSetOutputs(const std::vector<Run>& runs, const RunContext&
       figures.push_back({r.id + ".svg", r.title + ": heading change and rudder angle"});
     } else if (r.stopping) {
       out.Add(base + r.id + ".svg", TrajectorySvg({&r}, c.L, c.ship + ": " + r.title, c.B));
-      figures.push_back({r.id + ".svg", r.title + ": track of midship"});
+      figures.push_back(
+          {r.id + ".svg", r.title + ": track of midship, the ship outline every 2 L of track"});
+    } else if (r.spiral) {
+      out.Add(base + r.id + ".svg", SpiralSvg(r, c.ship + ": " + r.title));
+      figures.push_back({r.id + ".svg", r.title + ": steady rate of turn against rudder angle"});
     }
+  }
+  // Speed, rate of turn, heel and revolutions of the turns and the stop, against time.
+  std::vector<const Run*> histories = turns;
+  for (const Run& r : runs)
+    if (r.stopping) histories.push_back(&r);
+  if (!histories.empty()) {
+    out.Add(base + "histories.svg", HistoriesSvg(histories, c.ship));
+    figures.push_back(
+        {"histories.svg",
+         "turns and crash stop: speed, rate of turn, heel (with a roll model) and propeller "
+         "revolutions against time"});
   }
   const ImoOverall overall = ImoOverallVerdict(verdicts);
   summary["imo_overall"] = ImoOverallJson(overall);
@@ -543,6 +561,10 @@ std::string TrajectorySvg(const std::vector<const Run*>& runs, double L, const s
   plot.x_label = "y / L (east)";
   plot.y_label = "x / L (north)";
   plot.equal_aspect = true;
+  // A straight stopping track: the legend below, where it hides neither the track's end nor
+  // its label.
+  plot.legend_below =
+      std::none_of(runs.begin(), runs.end(), [](const Run* r) { return r->turning.has_value(); });
   for (const Run* run : runs) {
     Series s;
     s.label = run->title;
@@ -551,7 +573,37 @@ std::string TrajectorySvg(const std::vector<const Run*>& runs, double L, const s
       s.y.push_back(a.x / L);
     }
     plot.series.push_back(std::move(s));
-    if (!run->turning) continue;
+    if (!run->turning) {
+      const std::vector<Sample>& h = run->history.samples;
+      // A stopping track: the outline every 2 L of track from the order, and where she lies
+      // dead in the water with the reaches.
+      if (beam > 0 && !h.empty()) {
+        const double from = run->stopping ? run->stopping->order_time : h.front().t;
+        double next = -1;
+        for (const Sample& a : h) {
+          if (a.t < from) continue;
+          if (next < 0) next = a.track;
+          if (a.track < next) continue;
+          plot.series.push_back(ShipOutline(a, L, beam));
+          next = a.track + 2 * L;
+        }
+      }
+      if (run->stopping && run->stopping->time_to_dead_in_water && !h.empty()) {
+        const StoppingIndices& st = *run->stopping;
+        const double t_dead = st.order_time + *st.time_to_dead_in_water;
+        const Sample* dead = &h.back();
+        for (const Sample& a : h)
+          if (a.t >= t_dead) {
+            dead = &a;
+            break;
+          }
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "dead in water: head reach %.2f L, track reach %.2f L",
+                      st.head_reach.value_or(0) / L, st.track_reach.value_or(0) / L);
+        plot.markers.push_back({dead->y / L, dead->x / L, buf});
+      }
+      continue;
+    }
     const TurningIndices& t = *run->turning;
     const Execute& e = t.execute;
     const std::vector<Sample>& h = run->history.samples;
@@ -635,6 +687,199 @@ std::string ZigZagSvg(const std::vector<const Run*>& runs, const std::string& ti
   return RenderSvg(plot);
 }
 
+namespace {
+
+// The ship's particulars and every coefficient, each with its value in the units people use
+// and where it came from (given, estimated by which formula, identified from which data).
+std::string ProvenanceTables(const ShipFile& f) {
+  std::ostringstream os;
+  const auto source = [&](const std::string& key) {
+    const auto it = f.sources.find(key);
+    return it == f.sources.end() ? std::string("not stated") : it->second;
+  };
+  char buf[64];
+  os << "<h2>Particulars</h2>\n";
+  if (!f.loading_condition.empty())
+    os << "<p>Loading condition: " << EscapeXml(f.loading_condition) << ".</p>\n";
+  os << "<table id=\"particulars\"><tr><th>particular</th><th>value</th><th>unit</th>"
+        "<th>source</th></tr>\n";
+  Ship<double> ship = f.ship;  // Visit takes mutable references
+  ship.particulars.Visit([&](const char* name, double& v, Dimension dim, Constraint) {
+    const DisplayUnit u = UnitFor(dim);
+    std::snprintf(buf, sizeof buf, "%.6g", v * u.factor);
+    os << "<tr><td>" << EscapeXml(name) << "</td><td>" << buf << "</td><td>" << u.name
+       << "</td><td style=\"text-align:left\">"
+       << EscapeXml(source(std::string("particulars.") + name)) << "</td></tr>\n";
+  });
+  os << "</table>\n<h2>Coefficients</h2>\n<p>Non-dimensional as in the MMG standard method "
+        "(Yasukawa &amp; Yoshimura 2015); each with where its value came from.</p>\n"
+        "<table id=\"coefficients\"><tr><th>coefficient</th><th>value</th><th>source</th></tr>\n";
+  ship.VisitCoefficients([&](const char* group, const char* name, double& v, Constraint) {
+    const std::string key = std::string(group) + "." + name;
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    os << "<tr><td>" << EscapeXml(key) << "</td><td>" << buf
+       << "</td><td style=\"text-align:left\">" << EscapeXml(source(key)) << "</td></tr>\n";
+  });
+  os << "</table>\n";
+  if (!f.references.empty()) {
+    os << "<p><b>References</b></p>\n<ul>\n";
+    for (const auto& [key, citation] : f.references)
+      os << "<li>" << EscapeXml(key) << ": " << EscapeXml(citation) << "</li>\n";
+    os << "</ul>\n";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+std::string SpiralSvg(const Run& spiral, const std::string& title) {
+  // The whole spiral, and where a loop exists a second panel near midships, where the loop (a
+  // degree or so wide) can be read.
+  const auto panel = [&](double half_width, const std::string& panel_title) {
+    Plot plot;
+    plot.title = panel_title;
+    plot.x_label = "rudder angle [deg] (+ starboard)";
+    plot.y_label = "steady rate of turn r' = r L / U [-]";
+    plot.legend_below = true;
+    if (!spiral.spiral) return RenderSvg(plot);
+    const SpiralIndices& si = *spiral.spiral;
+    const auto branch = [&](const std::optional<SpiralBranch>& b, const char* label,
+                            const char* color, bool dashed) {
+      if (!b) return;
+      Series s;
+      s.label = label;
+      s.color = color;
+      s.dashed = dashed;  // the branches coincide away from the loop: both stay visible
+      std::vector<const SteadyPoint*> shown;
+      for (const SteadyPoint& p : b->points)
+        if (std::abs(p.delta) <= half_width * (1 + 1e-9)) shown.push_back(&p);
+      double r_span = 0;
+      for (const SteadyPoint* p : shown) r_span = std::max(r_span, std::abs(p->r_prime));
+      for (const SteadyPoint* p : shown) {
+        s.x.push_back(p->delta / kDeg);
+        s.y.push_back(p->r_prime);
+      }
+      plot.series.push_back(std::move(s));
+      // Each steady point as a cross, so the rudder steps show.
+      const double dx = 0.006 * 2 * half_width / kDeg, dy = 0.015 * std::max(r_span, 1e-3);
+      for (const SteadyPoint* p : shown) {
+        Series dot;
+        dot.color = color;
+        const double x = p->delta / kDeg;
+        dot.x = {x - dx, x + dx, std::nan(""), x, x};
+        dot.y = {p->r_prime, p->r_prime, std::nan(""), p->r_prime - dy, p->r_prime + dy};
+        plot.series.push_back(std::move(dot));
+      }
+    };
+    branch(si.descending, "rudder angles decreasing (starboard to port)", "#1f77b4", false);
+    branch(si.ascending, "rudder angles increasing (port to starboard)", "#d62728", true);
+    char buf[128];
+    if (si.hysteresis && si.loop_width && si.loop_centre) {
+      std::snprintf(buf, sizeof buf, "loop width %.2f deg, height %.3f", *si.loop_width / kDeg,
+                    si.loop_height.value_or(0));
+      plot.markers.push_back({*si.loop_centre / kDeg, 0, buf, -1});
+    } else if (si.descending && si.ascending) {
+      plot.markers.push_back({0, 0, "no hysteresis loop: course-stable", -1});
+    }
+    return RenderSvg(plot);
+  };
+  double widest = 0;
+  if (spiral.spiral)
+    for (const SteadyPoint& p : spiral.spiral->points) widest = std::max(widest, std::abs(p.delta));
+  std::vector<std::string> panels = {panel(widest, title)};
+  if (spiral.spiral && spiral.spiral->hysteresis && spiral.spiral->loop_width) {
+    // Near midships: three loop widths either side, at least 2 deg.
+    const double half =
+        std::max(3 * *spiral.spiral->loop_width + std::abs(spiral.spiral->loop_centre.value_or(0)),
+                 2 * kDeg);
+    panels.push_back(panel(half, title + ", near midships"));
+  }
+  return StackSvg(panels);
+}
+
+std::string HistoriesSvg(const std::vector<const Run*>& runs, const std::string& title,
+                         const std::vector<std::string>& panels) {
+  struct Panel {
+    const char* name;
+    const char* y_label;
+    double (*value)(const Sample&);
+  };
+  static const Panel kPanels[] = {
+      {"speed", "speed through the water [kn]",
+       [](const Sample& a) { return std::hypot(a.u, a.v) / kKnot; }},
+      {"heading", "heading [deg]", [](const Sample& a) { return a.psi / kDeg; }},
+      {"rate of turn", "rate of turn [deg/min] (+ starboard)",
+       [](const Sample& a) { return a.r / kDeg * 60; }},
+      {"rudder", "rudder angle [deg] (+ starboard)",
+       [](const Sample& a) { return a.delta / kDeg; }},
+      {"roll", "heel [deg] (+ starboard down)", [](const Sample& a) { return a.phi / kDeg; }},
+      {"propeller", "propeller revolutions [rpm]", [](const Sample& a) { return a.n * 60; }},
+  };
+  std::vector<std::string> drawn;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const Panel* p = nullptr;
+    for (const Panel& q : kPanels)
+      if (panels[k] == q.name) p = &q;
+    if (!p) throw std::invalid_argument("HistoriesSvg: no panel '" + panels[k] + "'");
+    // A ship without a roll model heels nothing: no panel of zeros.
+    bool any = false;
+    for (const Run* run : runs)
+      for (const Sample& a : run->history.samples) any = any || p->value(a) != 0;
+    if (!any && panels[k] == "roll") continue;
+    Plot plot;
+    plot.title = title + ": " + p->name;
+    plot.x_label = "time [s]";
+    plot.y_label = p->y_label;
+    plot.legend_below = k + 1 == panels.size();
+    for (const Run* run : runs) {
+      Series s;
+      s.label = plot.legend_below ? run->title : "";  // one legend, under the last panel
+      for (const Sample& a : run->history.samples) {
+        s.x.push_back(a.t);
+        s.y.push_back(p->value(a));
+      }
+      plot.series.push_back(std::move(s));
+    }
+    drawn.push_back(RenderSvg(plot, 760, plot.legend_below ? 390 : 320));
+  }
+  return StackSvg(drawn);
+}
+
+std::string StackSvg(const std::vector<std::string>& documents) {
+  const auto attribute = [](const std::string& d, const char* name) {
+    const std::string key = std::string(" ") + name + "=\"";
+    const std::size_t at = d.find(key, d.find("<svg"));
+    return at == std::string::npos ? 0 : std::atoi(d.c_str() + at + key.size());
+  };
+  int width = 0, height = 0;
+  std::string body;
+  for (std::size_t i = 0; i < documents.size(); ++i) {
+    std::string d = documents[i];
+    const std::size_t svg = d.find("<svg");
+    if (svg == std::string::npos) continue;
+    d.erase(0, svg);  // the XML declaration may only start a document
+    // Each panel's ids made unique: the document shares one id space.
+    const std::string suffix = "-" + std::to_string(i);
+    for (std::size_t at = d.find(" id=\""); at != std::string::npos;
+         at = d.find(" id=\"", at + 5)) {
+      const std::size_t end = d.find('"', at + 5);
+      d.insert(end, suffix);
+    }
+    for (std::size_t at = d.find("url(#"); at != std::string::npos; at = d.find("url(#", at + 5)) {
+      const std::size_t end = d.find(')', at);
+      d.insert(end, suffix);
+    }
+    d.insert(4, " y=\"" + std::to_string(height) + "\"");
+    width = std::max(width, attribute(d, "width"));
+    height += attribute(d, "height");
+    body += d;
+  }
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+         "width=\"" +
+         std::to_string(width) + "\" height=\"" + std::to_string(height) + "\" viewBox=\"0 0 " +
+         std::to_string(width) + " " + std::to_string(height) + "\">\n" + body + "</svg>\n";
+}
+
 std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
                        const std::vector<Figure>& figures, const std::string& overall) {
   std::ostringstream os;
@@ -643,7 +888,7 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
      << EscapeXml(c.ship) << " standard manoeuvres</title>\n<style>\n"
      << "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}\n"
      << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
-        "text-align:right}th{background:#eee}td:first-child{text-align:left}\n"
+        "text-align:right}th{background:#eee}td:first-child,th:first-child{text-align:left}\n"
      << ".pass{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}\n"
      << "figure{display:inline-block;margin:0.5em}</style></head><body>\n";
   os << "<h1>" << EscapeXml(c.ship) << ": standard manoeuvres</h1>\n<p>Ship file <code>"
@@ -672,8 +917,10 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
      << EscapeXml(c.shaft)
      << ". Criteria: IMO MSC.137(76). Lengths in ship lengths L, angles in degrees.</p>\n";
 
-  os << "<h2>Turning</h2>\n<table><tr><th>run</th><th>advance</th><th>transfer</th>"
-        "<th>tactical diameter</th><th>time to 90 / 180 deg [s]</th><th>steady diameter</th>"
+  os << "<h2>Turning</h2>\n<table id=\"turning\"><tr><th>run</th><th>advance [L]</th><th>transfer "
+        "[L]</th>"
+        "<th>tactical diameter [L]</th><th>time to 90 / 180 deg [s]</th><th>steady diameter "
+        "[L]</th>"
         "<th>steady U/U0</th><th>steady r'</th><th>steady heel [deg]</th><th>steady n/n0</th>"
         "</tr>\n";
   for (const Run& r : runs) {
@@ -687,8 +934,8 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
        << Fixed(t.steady_r_prime, 1, 3) << "</td><td>" << Fixed(t.steady_heel, 1 / kDeg, 2)
        << "</td><td>" << Fixed(t.steady_revolutions_ratio, 1, 3) << "</td></tr>\n";
   }
-  os << "</table>\n<h2>Zig-zag</h2>\n<table><tr><th>run</th><th>overshoots [deg]</th>"
-        "<th>time to 1st check [s]</th><th>track to 1st check</th><th>period [s]</th></tr>\n";
+  os << "</table>\n<h2>Zig-zag</h2>\n<table id=\"zigzag\"><tr><th>run</th><th>overshoots [deg]</th>"
+        "<th>time to 1st check [s]</th><th>track to 1st check [L]</th><th>period [s]</th></tr>\n";
   for (const Run& r : runs) {
     if (!r.zigzag) continue;
     const ZigZagIndices& z = *r.zigzag;
@@ -700,8 +947,9 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
        << Fixed(z.track_to_first_check, 1 / L, 3) << "</td><td>" << Fixed(z.period, 1, 1)
        << "</td></tr>\n";
   }
-  os << "</table>\n<h2>Stopping</h2>\n<table><tr><th>run</th><th>head reach</th><th>track "
-        "reach</th><th>lateral deviation</th><th>time to dead in water [s]</th><th>heading "
+  os << "</table>\n<h2>Stopping</h2>\n<table id=\"stopping\"><tr><th>run</th><th>head "
+        "reach [L]</th><th>track reach [L]</th><th>lateral deviation [L]</th><th>time to dead in "
+        "water [s]</th><th>heading "
         "change [deg]</th></tr>\n";
   for (const Run& r : runs) {
     if (!r.stopping) continue;
@@ -716,7 +964,8 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
   for (const Run& r : runs)
     for (const std::string& n : r.notes)
       os << "<p><b>" << EscapeXml(r.title) << ":</b> " << EscapeXml(n) << "</p>\n";
-  os << "<h2>Spiral</h2>\n<table><tr><th>run</th><th>hysteresis loop</th><th>loop width "
+  os << "<h2>Spiral</h2>\n<table id=\"spiral\"><tr><th>run</th><th>hysteresis loop</th><th>loop "
+        "width "
         "[deg]</th><th>loop height [r']</th></tr>\n";
   for (const Run& r : runs) {
     if (!r.spiral) continue;
@@ -725,7 +974,7 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
        << Fixed(r.spiral->loop_width, 1 / kDeg, 2) << "</td><td>"
        << Fixed(r.spiral->loop_height, 1, 3) << "</td></tr>\n";
   }
-  os << "</table>\n<h2>IMO MSC.137(76)</h2>\n<table><tr><th>run</th><th>criterion</th>"
+  os << "</table>\n<h2>IMO MSC.137(76)</h2>\n<table id=\"imo\"><tr><th>run</th><th>criterion</th>"
         "<th>value</th><th>limit</th><th>margin</th><th>verdict</th></tr>\n";
   for (const Run& r : runs)
     for (const ImoCriterion& c : r.imo) {
@@ -755,6 +1004,7 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
   for (const Figure& f : figures)
     os << "<figure><img src=\"" << EscapeXml(f.file) << "\" alt=\"" << EscapeXml(f.caption)
        << "\"><figcaption>" << EscapeXml(f.caption) << "</figcaption></figure>\n";
+  if (c.file) os << ProvenanceTables(*c.file);
   os << "<p>Time histories: one CSV per run beside this page; indices: summary.json. mmgkit "
      << MMGKIT_VERSION << ".</p>\n"
      << "</body></html>\n";

@@ -246,7 +246,8 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
       const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
       if (std::fabs(first) > 1e15 || std::fabs(last) > 1e15) continue;
       const long long count = static_cast<long long>(last - first) + 1;
-      const long long miss = std::llabs(count - target);
+      // A single tick gives an axis no scale: two at least, wherever the range allows.
+      const long long miss = std::llabs(count - target) + (count < 2 ? 1000 : 0);
       if (miss <= best_miss) {
         best_miss = miss;
         best_m = m;

@@ -90,21 +90,6 @@ if(TARGET _mmgkit)
     "PYTHONPATH=${MMGKIT_PYTHON_BUILD_DIR};PYTHONDONTWRITEBYTECODE=1;MMGKIT_BINARY=$<TARGET_FILE:mmgkit>;MMGKIT_SHARED_DIR=${MMGKIT_SHARED_DIR}")
 endif()
 
-if(NOT MMGKIT_BUILD_BENCHMARKS)
-  return()
-endif()
-find_package(benchmark REQUIRED)
-add_executable(mmgkit_bench bench/model_bench.cc bench/estimate_bench.cc bench/identify_bench.cc
-  bench/batch_bench.cc)
-target_include_directories(mmgkit_bench PRIVATE ${PROJECT_SOURCE_DIR})  # "apps/batch.h"
-target_compile_definitions(mmgkit_bench PRIVATE MMGKIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  MMGKIT_SHARED_DIR="${MMGKIT_SHARED_DIR}")
-target_link_libraries(mmgkit_bench PRIVATE mmgkit_cli mmgkit::identify mmgkit::estimators mmgkit::database
-  mmgkit::simulate
-  benchmark::benchmark
-  mmgkit_warnings)
-
-
 # The pages in headless Chromium (tests/browser, docs/testing.md): the report and the poster, and
 # the interactive simulator end to end. Skipped (exit 77) where Chromium or playwright-core is
 # missing; not in instrumented builds (presentation only, and far slower there).
@@ -125,3 +110,19 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     message(STATUS "browser tests: node not found, not registered (install nodejs and npm)")
   endif()
 endif()
+
+if(NOT MMGKIT_BUILD_BENCHMARKS)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+add_executable(mmgkit_bench bench/model_bench.cc bench/estimate_bench.cc bench/identify_bench.cc
+  bench/batch_bench.cc)
+target_include_directories(mmgkit_bench PRIVATE ${PROJECT_SOURCE_DIR})  # "apps/batch.h"
+target_compile_definitions(mmgkit_bench PRIVATE MMGKIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  MMGKIT_SHARED_DIR="${MMGKIT_SHARED_DIR}")
+target_link_libraries(mmgkit_bench PRIVATE mmgkit_cli mmgkit::identify mmgkit::estimators mmgkit::database
+  mmgkit::simulate
+  benchmark::benchmark
+  mmgkit_warnings)
+
+

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     app::RunContext c;
     c.ship = ship.name;
     c.ship_path = ship.path;
+    c.file = &ship;
     c.L = L;
     c.B = ship.ship.particulars.B;
     c.max_rudder = ship.ship.particulars.rudder_max;

@@ -1,10 +1,15 @@
 // Launches Debian's Chromium headless through playwright-core (no browser download), with the
 // flags a closed network and a root user need, and records every console error and page error
 // of the pages it opens.
-import { chromium } from 'playwright-core';
 import fs from 'node:fs';
-import os from 'node:os';
-import path from 'node:path';
+
+// Loaded here so that a machine without it skips rather than fails (install-deps runs npm ci).
+let playwright = null;
+try {
+  playwright = await import('playwright-core');
+} catch {
+  playwright = null;
+}
 
 export const CHROMIUM = process.env.MMGKIT_CHROMIUM || '/usr/bin/chromium';
 
@@ -17,21 +22,24 @@ export function skipUnlessChromium() {
                 `chromium package; set MMGKIT_CHROMIUM to use another)`);
     process.exit(SKIP);
   }
+  if (!playwright) {
+    console.log('SKIP: playwright-core is not installed in tests/browser (scripts/install-deps.sh ' +
+                'runs npm ci there)');
+    process.exit(SKIP);
+  }
 }
 
 export async function launch() {
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'mmgkit-chromium-'));
-  const browser = await chromium.launch({
+  // playwright gives Chromium a fresh temporary profile of its own (and refuses --user-data-dir).
+  const browser = await playwright.chromium.launch({
     executablePath: CHROMIUM,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-           '--disable-background-networking', '--disable-component-update', '--disable-sync',
-           `--user-data-dir=${profile}`],
+           '--disable-background-networking', '--disable-component-update', '--disable-sync'],
   });
   return {
     browser,
     async close() {
       await browser.close();
-      fs.rmSync(profile, { recursive: true, force: true });
     },
   };
 }

@@ -43,6 +43,9 @@ struct RunContext {
   std::string disturbance;            // wind and waves, and the approach in them (empty: calm)
   ImoConditions imo;                  // the MSC.137(76) standard conditions these runs meet
   std::vector<std::string> warnings;  // of the ship file or its estimate (validity ranges, ...)
+  // The ship file, for the report's particulars and coefficient tables with each value's
+  // provenance; null: the tables are left out. Must outlive the report's writing.
+  const ShipFile* file = nullptr;
 };
 
 // One analysed manoeuvre.
@@ -119,6 +122,17 @@ std::string TrajectorySvg(const std::vector<const Run*>& runs, double L, const s
 // Heading deviation and rudder angle against time of zig-zag runs, the +/- check-angle lines
 // and each overshoot marked; the legend below the plot.
 std::string ZigZagSvg(const std::vector<const Run*>& runs, const std::string& title);
+
+// The spiral's steady rate of turn r' against the rudder angle, each branch in the order run,
+// the hysteresis loop (if any) shaded between the branches' jumps.
+std::string SpiralSvg(const Run& spiral, const std::string& title);
+// Time histories of `runs`, one panel per name of `panels` ("speed", "heading", "rate of turn",
+// "rudder", "roll", "propeller"; roll left out where nothing heels), stacked in one SVG.
+std::string HistoriesSvg(const std::vector<const Run*>& runs, const std::string& title,
+                         const std::vector<std::string>& panels = {"speed", "rate of turn", "roll",
+                                                                   "propeller"});
+// Several standalone SVG documents stacked top to bottom in one (each keeps its own size).
+std::string StackSvg(const std::vector<std::string>& documents);
 
 // Every coefficient of an estimate with its provenance; with `other`, its value and the ratio.
 std::string EstimateTable(const Estimate& e, const ShipFile* other);
