@@ -134,7 +134,9 @@ ImoOverall AddStandardSetOutputs(const std::vector<Run>& runs, const RunContext&
   std::vector<const std::vector<ImoCriterion>*> verdicts;
   std::vector<const Run*> turns;
   std::vector<Figure> figures = {
-      {"turning.svg", "35 deg turning circles: trajectory of midship, ship outline every 2 L"}};
+      {"turning.svg",
+       "35 deg turning circles: trajectory of midship to the pull-out (its track is in the CSV, "
+       "its rate of turn in the histories), ship outline every 2 L over the first turn"}};
   for (const Run& r : runs) {
     std::ostringstream csv;
     WriteTimeHistoryCsv(csv, r.history);
@@ -568,7 +570,12 @@ std::string TrajectorySvg(const std::vector<const Run*>& runs, double L, const s
   for (const Run* run : runs) {
     Series s;
     s.label = run->title;
+    // A turn up to its pull-out (the rudder back amidships after the turn): the pull-out runs
+    // off for many ship lengths and would shrink the circles, which are what is read here.
+    bool turning = false;
     for (const Sample& a : run->history.samples) {
+      turning = turning || (run->turning && a.rudder_command != 0);
+      if (turning && a.rudder_command == 0) break;
       s.x.push_back(a.y / L);
       s.y.push_back(a.x / L);
     }
@@ -615,7 +622,8 @@ std::string TrajectorySvg(const std::vector<const Run*>& runs, double L, const s
     }
     if (const auto p180 = HeadingCrossing(h, e.heading, e.side, kPi); p180 && t.tactical_diameter) {
       std::snprintf(buf, sizeof buf, "tactical diameter %.2f L", *t.tactical_diameter / L);
-      plot.markers.push_back({p180->y / L, p180->x / L, buf, e.side});
+      plot.markers.push_back(
+          {p180->y / L, p180->x / L, buf, 0});  // away from the edge: at the widest point
     }
     // The outline every 2 L of track over the first full turn.
     if (beam > 0) {
@@ -687,11 +695,7 @@ std::string ZigZagSvg(const std::vector<const Run*>& runs, const std::string& ti
   return RenderSvg(plot);
 }
 
-namespace {
-
-// The ship's particulars and every coefficient, each with its value in the units people use
-// and where it came from (given, estimated by which formula, identified from which data).
-std::string ProvenanceTables(const ShipFile& f) {
+std::string ProvenanceHtml(const ShipFile& f) {
   std::ostringstream os;
   const auto source = [&](const std::string& key) {
     const auto it = f.sources.find(key);
@@ -729,8 +733,6 @@ std::string ProvenanceTables(const ShipFile& f) {
   }
   return os.str();
 }
-
-}  // namespace
 
 std::string SpiralSvg(const Run& spiral, const std::string& title) {
   // The whole spiral, and where a loop exists a second panel near midships, where the loop (a
@@ -775,8 +777,8 @@ std::string SpiralSvg(const Run& spiral, const std::string& title) {
     branch(si.ascending, "rudder angles increasing (port to starboard)", "#d62728", true);
     char buf[128];
     if (si.hysteresis && si.loop_width && si.loop_centre) {
-      std::snprintf(buf, sizeof buf, "loop width %.2f deg, height %.3f", *si.loop_width / kDeg,
-                    si.loop_height.value_or(0));
+      std::snprintf(buf, sizeof buf, "loop width %.2f deg, height %.3f in r'",
+                    *si.loop_width / kDeg, si.loop_height.value_or(0));
       plot.markers.push_back({*si.loop_centre / kDeg, 0, buf, -1});
     } else if (si.descending && si.ascending) {
       plot.markers.push_back({0, 0, "no hysteresis loop: course-stable", -1});
@@ -815,22 +817,25 @@ std::string HistoriesSvg(const std::vector<const Run*>& runs, const std::string&
       {"roll", "heel [deg] (+ starboard down)", [](const Sample& a) { return a.phi / kDeg; }},
       {"propeller", "propeller revolutions [rpm]", [](const Sample& a) { return a.n * 60; }},
   };
-  std::vector<std::string> drawn;
-  for (std::size_t k = 0; k < panels.size(); ++k) {
+  std::vector<const Panel*> chosen;
+  for (const std::string& name : panels) {
     const Panel* p = nullptr;
     for (const Panel& q : kPanels)
-      if (panels[k] == q.name) p = &q;
-    if (!p) throw std::invalid_argument("HistoriesSvg: no panel '" + panels[k] + "'");
+      if (name == q.name) p = &q;
+    if (!p) throw std::invalid_argument("HistoriesSvg: no panel '" + name + "'");
     // A ship without a roll model heels nothing: no panel of zeros.
     bool any = false;
     for (const Run* run : runs)
       for (const Sample& a : run->history.samples) any = any || p->value(a) != 0;
-    if (!any && panels[k] == "roll") continue;
+    if (any || name != "roll") chosen.push_back(p);
+  }
+  std::vector<std::string> drawn;
+  for (const Panel* p : chosen) {
     Plot plot;
     plot.title = title + ": " + p->name;
     plot.x_label = "time [s]";
     plot.y_label = p->y_label;
-    plot.legend_below = k + 1 == panels.size();
+    plot.legend_below = p == chosen.back();
     for (const Run* run : runs) {
       Series s;
       s.label = plot.legend_below ? run->title : "";  // one legend, under the last panel
@@ -880,17 +885,23 @@ std::string StackSvg(const std::vector<std::string>& documents) {
          std::to_string(width) + " " + std::to_string(height) + "\">\n" + body + "</svg>\n";
 }
 
+std::string HtmlPageStart(const std::string& title) {
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
+         EscapeXml(title) +
+         "</title>\n<style>\n"
+         "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}\n"
+         "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px "
+         "8px;text-align:right}th{background:#eee}td:first-child,th:first-child{text-align:"
+         "left}\n.pass{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}\n"
+         "figure{display:inline-block;margin:0.5em}pre{white-space:pre-wrap}</style></head>"
+         "<body>\n";
+}
+
 std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
                        const std::vector<Figure>& figures, const std::string& overall) {
   std::ostringstream os;
   const double L = c.L;
-  os << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>"
-     << EscapeXml(c.ship) << " standard manoeuvres</title>\n<style>\n"
-     << "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}\n"
-     << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
-        "text-align:right}th{background:#eee}td:first-child,th:first-child{text-align:left}\n"
-     << ".pass{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}\n"
-     << "figure{display:inline-block;margin:0.5em}</style></head><body>\n";
+  os << HtmlPageStart(c.ship + " standard manoeuvres");
   os << "<h1>" << EscapeXml(c.ship) << ": standard manoeuvres</h1>\n<p>Ship file <code>"
      << EscapeXml(c.ship_path) << "</code>";
   char buf[256];
@@ -912,9 +923,12 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
     for (const std::string& w : c.warnings) os << "<li>" << EscapeXml(w) << "</li>\n";
     os << "</ul>\n";
   }
+  std::string water = std::isfinite(c.depth) ? "shallow water (the depth above)" : "deep water";
+  if (c.current_north != 0 || c.current_east != 0) water += " in a uniform current";
+  const std::string weather = c.disturbance.empty() ? "calm" : c.disturbance;
   os << "<p>Model: MMG standard method (Yasukawa &amp; Yoshimura 2015) with the cross-flow hull at "
-        "large drift and low speed and the four-quadrant propeller, deep calm water; shaft: "
-     << EscapeXml(c.shaft)
+        "large drift and low speed and the four-quadrant propeller; "
+     << EscapeXml(water) << "; " << EscapeXml(weather) << "; shaft: " << EscapeXml(c.shaft)
      << ". Criteria: IMO MSC.137(76). Lengths in ship lengths L, angles in degrees.</p>\n";
 
   os << "<h2>Turning</h2>\n<table id=\"turning\"><tr><th>run</th><th>advance [L]</th><th>transfer "
@@ -1004,7 +1018,7 @@ std::string HtmlReport(const RunContext& c, const std::vector<Run>& runs,
   for (const Figure& f : figures)
     os << "<figure><img src=\"" << EscapeXml(f.file) << "\" alt=\"" << EscapeXml(f.caption)
        << "\"><figcaption>" << EscapeXml(f.caption) << "</figcaption></figure>\n";
-  if (c.file) os << ProvenanceTables(*c.file);
+  if (c.file) os << ProvenanceHtml(*c.file);
   os << "<p>Time histories: one CSV per run beside this page; indices: summary.json. mmgkit "
      << MMGKIT_VERSION << ".</p>\n"
      << "</body></html>\n";

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "cli.h"
 #include "format.h"
 #include "mmgkit/app/output.h"
+#include "mmgkit/app/report.h"
 #include "mmgkit/app/svg_plot.h"
 #include "mmgkit/database/input_error.h"
 #include "mmgkit/database/scenario_file.h"
@@ -386,6 +388,43 @@ ScenarioSetup SetUpScenario(const std::string& scenario_path, const std::string*
   return setup;
 }
 
+namespace {
+
+// The report of one scenario run: what happened, its figures, the ship's model.
+std::string ScenarioHtml(const ScenarioSetup& setup, const ScenarioRun& run,
+                         const std::vector<Figure>& figures, const std::string& summary_text,
+                         const std::vector<std::string>& warnings) {
+  const Scenario& sc = setup.file.scenario;
+  std::ostringstream os;
+  os << HtmlPageStart(setup.ship.name + ": " + sc.name) << "<h1>" << EscapeXml(sc.name)
+     << "</h1>\n<p>" << EscapeXml(sc.description) << "</p>\n<p>Scenario file <code>"
+     << EscapeXml(setup.file.path) << "</code>, ship <b>" << EscapeXml(setup.ship.name)
+     << "</b> (<code>" << EscapeXml(setup.ship.path) << "</code>); initial revolutions "
+     << Fixed(setup.initial_n, 60, 1) << " rpm (" << EscapeXml(setup.initial_n_source)
+     << "). End: <b>" << EscapeXml(run.end_reason)
+     << "</b> at t = " << Fixed(run.history.samples.back().t, 1, 1) << " s.</p>\n";
+  if (!warnings.empty()) {
+    os << "<p><b>Warnings</b> (formulas beyond their validity, assumptions):</p>\n<ul>\n";
+    for (const std::string& w : warnings) os << "<li>" << EscapeXml(w) << "</li>\n";
+    os << "</ul>\n";
+  }
+  os << "<h2>Summary</h2>\n<pre>" << EscapeXml(summary_text) << "</pre>\n";
+  os << "<h2>Events</h2>\n<table id=\"events\"><tr><th>t [s]</th><th>what</th></tr>\n";
+  for (const ScenarioEvent& ev : run.events)
+    os << "<tr><td>" << Fixed(ev.t, 1, 1) << "</td><td style=\"text-align:left\">"
+       << EscapeXml(ev.what) << "</td></tr>\n";
+  os << "</table>\n<h2>Figures</h2>\n";
+  for (const Figure& f : figures)
+    os << "<figure><img src=\"" << EscapeXml(f.file) << "\" alt=\"" << EscapeXml(f.caption)
+       << "\"><figcaption>" << EscapeXml(f.caption) << "</figcaption></figure>\n";
+  os << ProvenanceHtml(setup.ship)
+     << "<p>Time history: history.csv beside this page; indices: summary.json. mmgkit "
+     << MMGKIT_VERSION << ".</p>\n</body></html>\n";
+  return os.str();
+}
+
+}  // namespace
+
 int ScenarioCommand(const std::vector<std::string>& args) {
   po::options_description o(
       "mmgkit run SCENARIO [options]\nrun a scenario file: a ship in shallow water, channels, with "
@@ -404,6 +443,9 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   add("statistics-to", po::value<double>(),
       "end of the course-keeping statistics [s] (default: the first order after the autopilot's "
       "that changes the engine, thrusters or tugs, else the end of the run)");
+  add("report", po::value<std::string>(),
+      "write an HTML report into this folder (created): the chart, the time histories, the "
+      "clearances, the events and the ship's coefficients with their provenance");
   add("exact",
       "write the --csv numbers as the shortest text that reads back as the same double, for "
       "byte comparisons (a replayed `mmgkit serve` log against its /api/history.csv)");
@@ -603,7 +645,35 @@ int ScenarioCommand(const std::vector<std::string>& args) {
   if (vm.count("history-svg"))
     out.Add(vm["history-svg"].as<std::string>(),
             HistorySvg(run, ship.name + ": " + sc.name + ", clearances"));
+  if (vm.count("report")) {
+    const std::string dir = vm["report"].as<std::string>() + "/";
+    std::filesystem::create_directories(dir);
+    const std::string title = ship.name + ": " + sc.name;
+    std::vector<Figure> figures = {
+        {"chart.svg", "the track of midship with the ship's outline, banks and depth contours"}};
+    out.Add(dir + "chart.svg", Svg(run, sc, p.L_pp, p.B, title, p.d));
+    Run as_run;  // the history in the report's time-history figure
+    as_run.title = sc.name;
+    as_run.history = run.history;
+    out.Add(dir + "histories.svg",
+            HistoriesSvg({&as_run}, ship.name,
+                         {"speed", "heading", "rate of turn", "rudder", "roll", "propeller"}));
+    figures.push_back({"histories.svg",
+                       "speed, heading, rate of turn, rudder angle, heel (with a roll model) "
+                       "and propeller revolutions against time"});
+    if (std::isfinite(e.min_ukc) || std::isfinite(e.min_clearance)) {
+      out.Add(dir + "clearances.svg", HistorySvg(run, title + ", clearances"));
+      figures.push_back({"clearances.svg", "under-keel and bank clearances against time"});
+    }
+    out.Add(dir + "history.csv", ScenarioCsv(run, false));
+    out.Add(dir + "summary.json",
+            j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    out.Add(dir + "report.html", ScenarioHtml(setup, run, figures, text.str(), warnings));
+  }
   CommitWithSummary(vm, out, j, text.str());
+  const bool json_out = vm.count("json") && vm["json"].as<std::string>() == "-";
+  if (vm.count("report") && !json_out && !CurrentCapture())
+    std::cout << "wrote " << vm["report"].as<std::string>() << "/report.html\n";
   return 0;
 }
 

@@ -177,11 +177,6 @@ std::string PathData(const Series& s, const Mapper& m) {
   return d;
 }
 
-std::string SeriesColor(const Series& s, size_t index) {
-  if (!s.color.empty()) return EscapeXml(s.color);
-  return kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
-}
-
 void AppendText(std::string* out, double x, double y, const char* anchor, const std::string& text,
                 const char* extra = "") {
   *out += "<text";
@@ -422,7 +417,7 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
     const Series& s = plot.series[i];
     const std::string d = PathData(s, m);
     if (d.empty()) continue;
-    out += "<path stroke=\"" + SeriesColor(s, i) + "\"";
+    out += "<path stroke=\"" + SeriesColor(plot, i) + "\"";
     if (s.dashed) out += " stroke-dasharray=\"7,5\"";
     out += " d=\"" + d + "\"/>\n";
   }
@@ -496,7 +491,8 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
     for (size_t k = 0; k < entries.size(); ++k) {
       const Series& s = plot.series[entries[k]];
       const double cy = b.y + 6 + (k + 0.5) * kLegendRowPx;
-      out += "<path fill=\"none\" stroke-width=\"2\" stroke=\"" + SeriesColor(s, entries[k]) + "\"";
+      out +=
+          "<path fill=\"none\" stroke-width=\"2\" stroke=\"" + SeriesColor(plot, entries[k]) + "\"";
       if (s.dashed) out += " stroke-dasharray=\"7,5\"";
       out += " d=\"M";
       AppendNum(&out, b.x + 10);
@@ -509,6 +505,14 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
   }
   out += "</svg>\n";
   return out;
+}
+
+std::string SeriesColor(const Plot& plot, size_t index) {
+  const Series& s = plot.series[index];
+  if (!s.color.empty()) return EscapeXml(s.color);
+  size_t k = 0;
+  for (size_t i = 0; i < index; ++i) k += plot.series[i].color.empty() ? 1 : 0;
+  return kPalette[k % (sizeof(kPalette) / sizeof(kPalette[0]))];
 }
 
 }  // namespace mmgkit::app

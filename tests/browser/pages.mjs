@@ -242,9 +242,10 @@ function checkSvgHasCurve(name, file) {
 
 // --- the pages ----------------------------------------------------------------------------------
 
-async function checkReport(browser, dir) {
+async function checkReport(browser, dir, { name = 'report', figures = REQUIRED_FIGURES,
+                                           tables = REQUIRED_TABLES } = {}) {
   const html = path.join(dir, 'report.html');
-  if (!check('report.html written', fs.existsSync(html), html)) return;
+  if (!check(`${name}: report.html written`, fs.existsSync(html), html)) return;
   const { page, errors } = await lib.openPage(browser);
   try {
     await page.goto(pathToFileURL(html).href, { waitUntil: 'load', timeout: 60_000 });
@@ -257,17 +258,17 @@ async function checkReport(browser, dir) {
       return { src: i.getAttribute('src'), complete: i.complete, naturalWidth: i.naturalWidth,
                w: r.width, h: r.height };
     }));
-    check('report has figures', imgs.length > 0, `${imgs.length} <img>`);
+    check(`${name} has figures`, imgs.length > 0, `${imgs.length} <img>`);
     const shown = new Set(imgs.map((i) => path.basename(i.src || '')));
-    const missing = REQUIRED_FIGURES.filter((f) => !shown.has(f));
-    check('report shows every required figure', missing.length === 0,
-          missing.length ? `missing ${missing.join(', ')}` : REQUIRED_FIGURES.join(', '));
+    const missing = figures.filter((f) => !shown.has(f));
+    check(`${name} shows every required figure`, missing.length === 0,
+          missing.length ? `missing ${missing.join(', ')}` : figures.join(', '));
     for (const f of missing) {
       checkSvgHasCurve(`figure ${f} (not in the page) file`, path.join(dir, f));
     }
 
     for (const [k, img] of imgs.entries()) {
-      const label = `figure ${img.src}`;
+      const label = `${name} figure ${img.src}`;
       check(`${label} loaded`, img.complete && img.naturalWidth > 0 && img.w > 0 && img.h > 0,
             `complete ${img.complete}, naturalWidth ${img.naturalWidth}, shown ` +
                 `${img.w.toFixed(0)}x${img.h.toFixed(0)} px`);
@@ -276,7 +277,7 @@ async function checkReport(browser, dir) {
       }
       await guarded(`${label} screenshot`, async () => {
         const stem = path.basename(img.src || `img${k}`).replace(/\.[^.]*$/, '');
-        const file = path.join(screenshotDir, `report_${stem}.png`);
+        const file = path.join(screenshotDir, `${name}_${stem}.png`);
         // The image alone: its caption would make a blank figure look drawn.
         const el = page.locator('img').nth(k);
         await el.scrollIntoViewIfNeeded();
@@ -285,7 +286,7 @@ async function checkReport(browser, dir) {
       });
     }
 
-    const tables = await page.evaluate((ids) => ids.map((id) => {
+    const found = await page.evaluate((ids) => ids.map((id) => {
       const el = document.getElementById(id);
       if (!el) return { id, found: false };
       const table = el.tagName === 'TABLE' ? el : el.querySelector('table');
@@ -293,23 +294,23 @@ async function checkReport(browser, dir) {
       const rows = [...table.rows].filter((r) => r.querySelector('td'));
       const text = (r) => [...r.cells].map((c) => c.textContent.trim()).join(' | ');
       return { id, found: true, table: true, rows: rows.map(text) };
-    }), REQUIRED_TABLES);
-    for (const t of tables) {
-      check(`table #${t.id}`, t.found && t.table && t.rows.length > 0,
+    }), tables);
+    for (const t of found) {
+      check(`${name} table #${t.id}`, t.found && t.table && t.rows.length > 0,
             !t.found ? 'no element with this id' : !t.table ? 'the element holds no <table>'
                                                              : `${t.rows.length} data rows`);
     }
-    const imo = tables.find((t) => t.id === 'imo');
+    const imo = found.find((t) => t.id === 'imo');
     if (imo?.table) {
       const row = imo.rows.find((r) => /stopping|track reach/i.test(r));
       check('table #imo has a stopping criterion', !!row,
             row ? row.replace(/\s+/g, ' ') : 'no row mentions "stopping" or "track reach"');
     }
 
-    await page.screenshot({ path: path.join(screenshotDir, 'report.png'), fullPage: true });
-    checkNotBlank('report page screenshot not blank', path.join(screenshotDir, 'report.png'));
+    await page.screenshot({ path: path.join(screenshotDir, `${name}.png`), fullPage: true });
+    checkNotBlank(`${name} page screenshot not blank`, path.join(screenshotDir, `${name}.png`));
   } finally {
-    check('report loads without console errors, page errors or failed requests',
+    check(`${name} loads without console errors, page errors or failed requests`,
           errors.length === 0, errors.length ? errors.join('; ') : 'none');
     await page.close();
   }
@@ -366,6 +367,10 @@ check('mmgkit standard kvlcc2', std.ok, std.detail);
 const psvg = run(['poster', 'kvlcc2', '-o', posterSvg]);
 check('mmgkit poster kvlcc2 -o poster.svg', psvg.ok, psvg.detail);
 const ppdf = run(['poster', 'kvlcc2', '-o', posterPdf]);
+// A scenario run's report (mmgkit run --report): the berthing, with banks, depth and thrusters.
+const scenarioDir = path.join(tmp, 'scenario');
+const srun = run(['run', 'berthing', '--report', scenarioDir]);
+check('mmgkit run berthing --report', srun.ok, srun.detail);
 check('mmgkit poster kvlcc2 -o poster.pdf', ppdf.ok, ppdf.detail);
 
 let launched = null;
@@ -377,6 +382,10 @@ try {
 if (launched) {
   try {
     await guarded('report', () => checkReport(launched.browser, reportDir));
+    await guarded('scenario report', () => checkReport(launched.browser, scenarioDir, {
+      name: 'scenario_report', figures: ['chart.svg', 'histories.svg', 'clearances.svg'],
+      tables: ['events', 'particulars', 'coefficients'],
+    }));
     await guarded('poster.svg', () => checkPosterSvg(launched.browser, posterSvg));
   } finally {
     await launched.close();

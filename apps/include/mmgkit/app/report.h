@@ -131,6 +131,12 @@ std::string SpiralSvg(const Run& spiral, const std::string& title);
 std::string HistoriesSvg(const std::vector<const Run*>& runs, const std::string& title,
                          const std::vector<std::string>& panels = {"speed", "rate of turn", "roll",
                                                                    "propeller"});
+// The start of a standalone HTML page of the reports (head, the one style sheet, <body>).
+std::string HtmlPageStart(const std::string& title);
+// HTML tables of the ship's particulars and every coefficient, each with its value in the units
+// people use and where it came from (given, estimated by which formula, identified from which
+// data), and the file's references; table ids "particulars" and "coefficients".
+std::string ProvenanceHtml(const ShipFile& f);
 // Several standalone SVG documents stacked top to bottom in one (each keeps its own size).
 std::string StackSvg(const std::vector<std::string>& documents);
 

@@ -2,6 +2,7 @@
 // Output is a standalone SVG document that browsers and rsvg-convert display directly.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct Plot {
 
 // A complete standalone SVG document (with XML header), width x height pixels.
 std::string RenderSvg(const Plot& plot, int width = 760, int height = 560);
+
+// The colour RenderSvg draws series `index` of `plot` in: its own, else the next of a fixed
+// palette counted over the series without a colour of their own (so that drawn shapes, a ship
+// outline say, take none).
+std::string SeriesColor(const Plot& plot, std::size_t index);
 
 // Text made safe for XML and HTML: & < > " ' escaped, control characters dropped.
 std::string EscapeXml(const std::string& s);
