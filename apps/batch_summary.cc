@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "batch.h"
+#include "mmgkit/app/report.h"
 #include "mmgkit/app/svg_plot.h"
 
 namespace mmgkit::app::cli {
@@ -218,7 +219,7 @@ std::vector<std::pair<std::string, std::string>> StudyFigures(const Study& study
       for (double x : v)
         ++count[std::min<std::size_t>(static_cast<std::size_t>((x - lo) / w), bins - 1)];
       Plot plot;
-      plot.title = study.name + ": " + name + " (" + std::to_string(v.size()) + " runs)";
+      plot.title = name + " (" + std::to_string(v.size()) + " runs)";  // the page names the study
       plot.x_label = name;
       plot.y_label = "runs per bin";
       Series s;
@@ -269,7 +270,7 @@ std::vector<std::pair<std::string, std::string>> StudyFigures(const Study& study
         y1 = std::max(y1, y);
       }
       Plot plot;
-      plot.title = study.name + ": " + name + " against " + par.name;
+      plot.title = name + " against " + par.name;
       plot.x_label = Label(par);
       plot.y_label = name;
       Series s;
@@ -297,13 +298,7 @@ std::string StudyReportHtml(const Study& study, const StudySummary& summary,
                             const std::vector<std::pair<std::string, std::string>>& figures) {
   const nlohmann::json& j = summary.json;
   std::ostringstream os;
-  os << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>"
-     << EscapeXml(study.name) << "</title>\n<style>\n"
-     << "body{font-family:sans-serif;max-width:1160px;margin:2em auto;color:#222}\n"
-     << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
-        "text-align:right}th{background:#eee}td:first-child{text-align:left}\n"
-     << "figure{display:inline-block;margin:0.5em}img{max-width:100%}</style></head><body>\n"
-     << "<h1>" << EscapeXml(study.name) << "</h1>\n";
+  os << HtmlPageStart(study.name) << "<h1>" << EscapeXml(study.name) << "</h1>\n";
   if (!study.description.empty()) os << "<p>" << EscapeXml(study.description) << "</p>\n";
   std::string base;
   for (const std::string& w : study.command) base += (base.empty() ? "" : " ") + w;

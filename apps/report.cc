@@ -893,7 +893,8 @@ std::string HtmlPageStart(const std::string& title) {
          "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px "
          "8px;text-align:right}th{background:#eee}td:first-child,th:first-child{text-align:"
          "left}\n.pass{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}\n"
-         "figure{display:inline-block;margin:0.5em}pre{white-space:pre-wrap}</style></head>"
+         "figure{display:inline-block;margin:0.5em}img{max-width:100%}pre{white-space:pre-wrap}"
+         "</style></head>"
          "<body>\n";
 }
 

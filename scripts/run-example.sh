@@ -6,6 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ./build/apps/mmgkit standard kvlcc2 -o mmgkit-output/KVLCC2
+# Its wheelhouse poster and pilot card (IMO A.601(15)), printable.
+./build/apps/mmgkit poster kvlcc2 -o mmgkit-output/KVLCC2/poster.pdf
 # The validation report beside it: KVLCC2 against MARIN's free-running runs (SIMMAN 2008), read
 # in place from the shared data beside the clone when they are there (docs/validation.md).
 MARIN=../shared/data/kvlcc2_simman2008
