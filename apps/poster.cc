@@ -72,6 +72,8 @@ PosterTurnSet TurnSet(const std::string& title, const MmgModel<double>& m, doubl
       const TimeHistory th = SimulateTurningCircle(m, approach, turn, in);
       set.turn[i] = AnalyzeTurning(th, L);
       set.track[i] = FirstCircle(th);
+      for (const Sample& a : set.track[i])
+        set.max_heel[i] = std::max(set.max_heel[i], std::abs(a.phi));
     } catch (const SimulationError& e) {
       set.failure[i] = e.what();
     }
@@ -152,6 +154,35 @@ PosterThrusterRow ThrusterRun(const MmgModel<double>& m, const std::string& what
 
 }  // namespace
 
+std::string PosterTurnGap(const PosterTurnSet& t, int side) {
+  if (t.aground) return "\u2014 (aground by squat)";
+  if (!t.not_run.empty()) return "\u2014 (not run)";
+  if (!t.failure[side].empty()) return "\u2014 (ended early)";
+  return "";
+}
+
+namespace {
+
+std::string Printf(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+
+// A poster run that cannot start: its title and why (the drawing prints a dash and the notes
+// the reason).
+PosterTurnSet NotRunTurns(const std::string& title, double depth, double rudder,
+                          const std::string& why) {
+  PosterTurnSet set;
+  set.title = title;
+  set.depth = depth;
+  set.rudder = rudder;
+  set.not_run = why;
+  return set;
+}
+
+}  // namespace
+
 PosterData BuildPoster(const Setup& s) {
   const RunContext& c = s.context;
   const MmgModel<double>& deep = *s.model;
@@ -183,20 +214,41 @@ PosterData BuildPoster(const Setup& s) {
   d.sea_n_source = c.n_source;
   d.rated_n = c.rated_n;
   d.dt = c.dt;
+  d.engine_driven = deep.engine_driven();
+  d.estimated_model = c.imo.estimated_model;
+  d.caveat = ImoCaveat(c.imo);
   // The telegraph's fractions are of the engine's rated revolutions; without an engine, of those
-  // the approach implies at 85 % MCR on the propeller curve (n ~ P^(1/3)), as `mmgkit stop` and
-  // the standard set take them (manoeuvre_commands.cc TelegraphRevolutions).
-  const double rated = c.rated_n > 0 ? c.rated_n : c.n / std::cbrt(0.85);
+  // the ship file's own service speed implies at 85 % MCR on the propeller curve (n ~ P^(1/3)),
+  // as `mmgkit stop` and the standard set take them (manoeuvre_commands.cc
+  // TelegraphRevolutions). The service speed, not --speed: a telegraph is a property of the ship.
+  const Revolutions service = ApproachRevolutions(s.file, deep, s.file.approach_speed);
+  const double rated = c.rated_n > 0 ? c.rated_n : service.n / std::cbrt(0.85);
   d.telegraph_rated_n = rated;
   d.telegraph_rated_source =
-      c.rated_n > 0 ? "the engine's MCR revolutions"
-                    : "no engine in the ship file: rated revolutions assumed from the sea-speed "
-                      "revolutions at 85 % MCR (n_rated = n / 0.85^(1/3))";
-  for (const LateralThruster& t : ship.thrusters) {
+      c.rated_n > 0
+          ? "the engine's MCR revolutions"
+          : "no engine in the ship file: rated revolutions assumed from the service-speed "
+            "revolutions at 85 % MCR (n_rated = n / 0.85^(1/3))";
+  if (std::abs(c.approach_speed - s.file.approach_speed) > 1e-9 * s.file.approach_speed)
+    d.notes.push_back(Printf(
+        "sea speed is here the approach of --speed, %.4g kn with %.4g rpm; the telegraph's rpm are "
+        "of the ship file's service speed %.4g kn with %.4g rpm",
+        c.approach_speed / kKnot, c.n * 60, s.file.approach_speed / kKnot, service.n * 60));
+  for (std::size_t i = 0; i < ship.thrusters.size(); ++i) {
+    const LateralThruster& t = ship.thrusters[i];
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: %.0f kN bollard, %.1f m %s of midship", t.name.c_str(),
                   t.bollard_thrust / 1e3, std::abs(t.x), t.x >= 0 ? "fwd" : "aft");
     d.thrusters.push_back(buf);
+    // The ship file's sources of this thruster ("lateral_thrusters[i].x", ...).
+    const std::string key = "lateral_thrusters[" + std::to_string(i) + "].";
+    bool assumed = false;
+    for (const auto& [k, source] : s.file.sources)
+      if (k.rfind(key, 0) == 0 && source.find("assumed") != std::string::npos) assumed = true;
+    d.thruster_assumed.push_back(assumed);
+    if (assumed)
+      d.notes.push_back("thruster " + t.name +
+                        ": its data are assumed in the ship file, not the ship's own");
   }
 
   // Shallow water as `--depth` builds it (cli.cc Prepare): the estimators' factor table.
@@ -205,6 +257,10 @@ PosterData BuildPoster(const Setup& s) {
   shallow_env.depth = kPosterShallowDepthRatio * p.d;
   d.shallow_depth = shallow_env.depth;
   const MmgModel<double> shallow(ship, shallow_env);
+  // ICORELS bow squat at a speed in the shallow water (SquatAt, bank_force.h), open water.
+  auto squat_at = [&](double speed) {
+    return SquatAt(p.displacement, p.L_pp, p.B, p.d, shallow_env.depth, speed, BankDistances{});
+  };
 
   // The speed table: the ahead orders, then the sea speed (the ship file's approach).
   const Telegraph ahead[] = {Telegraph::kFullAhead, Telegraph::kHalfAhead, Telegraph::kSlowAhead,
@@ -212,12 +268,12 @@ PosterData BuildPoster(const Setup& s) {
   auto fill = [&](PosterSpeedRow& row) {
     const double u0 = c.approach_speed * std::abs(row.n / c.n);  // speed ~ revolutions
     row.speed = SteadySpeed(deep, row.n, u0, &row.why);
-    row.speed_shallow = SteadySpeed(shallow, row.n, row.speed.value_or(u0), nullptr);
+    row.speed_shallow = SteadySpeed(shallow, row.n, row.speed.value_or(u0), &row.why_shallow);
     if (row.speed_shallow) {
-      const Squat q = SquatAt(p.displacement, p.L_pp, p.B, p.d, shallow_env.depth,
-                              *row.speed_shallow, BankDistances{});
+      const Squat q = squat_at(*row.speed_shallow);
       row.squat = q.max_squat;
       row.squat_Fnh = q.Fnh;
+      row.ukc = shallow_env.depth - p.d - q.max_squat;
     }
   };
   for (Telegraph t : ahead) {
@@ -229,11 +285,25 @@ PosterData BuildPoster(const Setup& s) {
     d.speeds.push_back(row);
   }
   {
+    // The sea-speed row shows the approach the sea-speed runs start from; where the model's
+    // balance at those rpm differs (a file's rpm measured at trials), a note says by how much.
     PosterSpeedRow row;
     row.order = "sea speed";
     row.fraction = NAN;
     row.n = c.n;
     fill(row);
+    row.steady = row.speed;
+    row.speed = c.approach_speed;
+    if (!row.steady)
+      d.notes.push_back(
+          Printf("sea speed: no steady straight running at %.4g rpm in this model", c.n * 60) +
+          (row.why.empty() ? "" : " (" + row.why + ")"));
+    else if (std::abs(*row.steady - c.approach_speed) > 0.005 * c.approach_speed)
+      d.notes.push_back(Printf("sea speed: the runs start at %.4g kn with %.4g rpm (",
+                               c.approach_speed / kKnot, c.n * 60) +
+                        c.n_source +
+                        Printf("); steady straight running at these rpm is %.4g kn in this model",
+                               *row.steady / kKnot));
     d.speeds.push_back(row);
   }
   auto order_row = [&](const char* name) -> const PosterSpeedRow& {
@@ -241,59 +311,130 @@ PosterData BuildPoster(const Setup& s) {
       if (r.order == name) return r;
     throw std::logic_error("poster: no speed row");
   };
-  auto need = [&](const PosterSpeedRow& r, bool in_shallow) {
+  // The approach of a run at the steady speed of a row, or why there is none.
+  auto approach_of = [&](const PosterSpeedRow& r, const char* order, bool in_shallow,
+                         std::string* why) -> std::optional<PosterApproach> {
     const std::optional<double>& u = in_shallow ? r.speed_shallow : r.speed;
-    if (!u || !(*u > 0))
-      throw std::runtime_error("poster: no steady straight running at " + r.order + " (" +
-                               std::to_string(r.n * 60) + " rpm)" +
-                               (in_shallow ? " in the shallow water" : "") + ": " + r.why);
-    return *u;
+    if (u && *u > 0) return PosterApproach{order, *u, r.n};
+    const std::string& reason = in_shallow ? r.why_shallow : r.why;
+    *why = "no steady straight running ahead at " + std::string(order) +
+           Printf(" (%.1f rpm)", r.n * 60) + (in_shallow ? " in the shallow water" : "") +
+           (reason.empty() ? "" : ": " + reason);
+    return std::nullopt;
   };
 
   const double rudder = std::min(35 * kDeg, c.max_rudder);
   const PosterSpeedRow& slow = order_row("slow_ahead");
   const PosterSpeedRow& half = order_row("half_ahead");
   const PosterSpeedRow& sea = d.speeds.back();
-  char title[160];
   // Full sea speed, deep water: the approach of every other command (`mmgkit turn SHIP`).
   const PosterApproach sea_a{"sea speed", c.approach_speed, c.n};
-  std::snprintf(title, sizeof title, "Deep water, sea speed");
-  d.turns.push_back(TurnSet(title, deep, INFINITY, sea_a, s.approach, s.integration, rudder));
-  {
-    const PosterApproach a{"slow ahead", need(slow, false), slow.n};
-    d.turns.push_back(TurnSet("Deep water, slow ahead", deep, INFINITY, a, {a.speed, a.n, 0},
-                              StepFor(deep, a.speed), rudder));
-  }
+  d.turns.push_back(
+      TurnSet("Deep water, sea speed", deep, INFINITY, sea_a, s.approach, s.integration, rudder));
+  auto turns_from = [&](const std::string& title, const PosterSpeedRow& r, const char* order,
+                        bool in_shallow) {
+    const MmgModel<double>& m = in_shallow ? shallow : deep;
+    const double depth = in_shallow ? shallow_env.depth : INFINITY;
+    std::string why;
+    const std::optional<PosterApproach> a = approach_of(r, order, in_shallow, &why);
+    if (!a) return NotRunTurns(title, depth, rudder, why);
+    std::optional<Squat> q;
+    if (in_shallow) {
+      // The approach is the run's highest speed (the turn slows the ship): its squat is the
+      // largest of the run, as AddEnvironmentToRun takes it.
+      q = squat_at(a->speed);
+      const double ukc = depth - p.d - q->max_squat;
+      if (q->Fnh > 0.7 || ukc <= 0) {
+        PosterTurnSet set = NotRunTurns(
+            title, depth, rudder,
+            Printf("not run: at %.3g kn in %.3g m the ICORELS squat is %.3g m, under-keel "
+                   "clearance %.3g m",
+                   a->speed / kKnot, depth, q->max_squat, ukc) +
+                Printf(" (Fnh %.2f", q->Fnh) +
+                (q->Fnh > 0.7 ? ", beyond the formula's 0.7 and near the critical speed "
+                                "Fnh 1: an extrapolation"
+                              : "") +
+                (ukc <= 0 ? "): the ship would touch bottom" : "): no safe clearance") +
+                "; reduce the revolutions");
+        set.aground = true;
+        set.approach = *a;
+        set.squat = q->max_squat;
+        set.ukc = ukc;
+        set.Fnh = q->Fnh;
+        return set;
+      }
+    }
+    PosterTurnSet set =
+        TurnSet(title, m, depth, *a, {a->speed, a->n, 0}, StepFor(m, a->speed), rudder);
+    if (q) {
+      set.squat = q->max_squat;
+      set.ukc = depth - p.d - q->max_squat;
+      set.Fnh = q->Fnh;
+    }
+    return set;
+  };
+  d.turns.push_back(turns_from("Deep water, slow ahead", slow, "slow ahead", false));
   // Shallow water at the same orders: the steady speed the revolutions give in that depth.
-  {
-    const PosterApproach a{"sea speed", need(sea, true), sea.n};
-    std::snprintf(title, sizeof title, "Shallow water h/d = %.1f, sea-speed rpm",
-                  kPosterShallowDepthRatio);
-    d.turns.push_back(TurnSet(title, shallow, shallow_env.depth, a, {a.speed, a.n, 0},
-                              StepFor(shallow, a.speed), rudder));
-  }
-  {
-    const PosterApproach a{"slow ahead", need(slow, true), slow.n};
-    std::snprintf(title, sizeof title, "Shallow water h/d = %.1f, slow ahead",
-                  kPosterShallowDepthRatio);
-    d.turns.push_back(TurnSet(title, shallow, shallow_env.depth, a, {a.speed, a.n, 0},
-                              StepFor(shallow, a.speed), rudder));
-  }
+  d.turns.push_back(
+      turns_from(Printf("Shallow water h/d = %.1f, sea-speed rpm", kPosterShallowDepthRatio), sea,
+                 "sea-speed rpm", true));
+  d.turns.push_back(
+      turns_from(Printf("Shallow water h/d = %.1f, slow ahead", kPosterShallowDepthRatio), slow,
+                 "slow ahead", true));
 
   // Crash stop (full astern) and stop engine (coasting), from sea speed and from half ahead.
   const double astern = ship.telegraph.Order(Telegraph::kFullAstern, rated);
   const double stop = ship.telegraph.Order(Telegraph::kStop, rated);
-  const PosterApproach half_a{"half ahead", need(half, false), half.n};
-  const Approach half_approach{half_a.speed, half_a.n, 0};
   d.stops.push_back(
       Stop("Crash stop from sea speed", deep, sea_a, s.approach, s.integration, astern, false));
-  d.stops.push_back(Stop("Crash stop from half ahead", deep, half_a, half_approach,
-                         StepFor(deep, half_a.speed), astern, false));
+  std::string half_why;
+  const std::optional<PosterApproach> half_a = approach_of(half, "half ahead", false, &half_why);
+  auto from_half = [&](const char* title, double order_n, bool coasting) {
+    if (half_a)
+      return Stop(title, deep, *half_a, {half_a->speed, half_a->n, 0}, StepFor(deep, half_a->speed),
+                  order_n, coasting);
+    PosterStop st;
+    st.title = title;
+    st.approach = {"half ahead", 0, half.n};
+    st.order_n = order_n;
+    st.coasting = coasting;
+    st.not_run = half_why;
+    return st;
+  };
+  d.stops.push_back(from_half("Crash stop from half ahead", astern, false));
   d.stops.push_back(
       Stop("Stop engine from sea speed", deep, sea_a, s.approach, s.integration, stop, true));
-  d.stops.push_back(Stop("Stop engine from half ahead", deep, half_a, half_approach,
-                         StepFor(deep, half_a.speed), stop, true));
+  d.stops.push_back(from_half("Stop engine from half ahead", stop, true));
 
+  // Why a run was not made or ended early: the panels say "see notes".
+  for (const PosterTurnSet& t : d.turns) {
+    if (!t.not_run.empty()) d.notes.push_back(t.title + ": " + t.not_run);
+    for (int side = 0; side < 2; ++side)
+      if (!t.failure[side].empty())
+        d.notes.push_back(t.title + (side == 0 ? ", to port: " : ", to starboard: ") +
+                          t.failure[side]);
+  }
+  for (const PosterStop& st : d.stops) {
+    if (!st.not_run.empty()) d.notes.push_back(st.title + ": not run: " + st.not_run);
+    if (!st.failure.empty()) d.notes.push_back(st.title + ": " + st.failure);
+  }
+  // The MMG model has no propeller side force astern: a symmetric (single-screw or twin)
+  // model ship stops on its course, a real single-screw ship sheers (transverse thrust of the
+  // reversed propeller; with a right-handed propeller usually bow to starboard).
+  bool straight = false;
+  for (const PosterStop& st : d.stops)
+    if (st.stopping && st.stopping->lateral_deviation &&
+        std::abs(*st.stopping->lateral_deviation) < 1e-6 * p.L_pp)
+      straight = true;
+  if (straight && ship.arrangement.propellers == 1)
+    d.stop_notes.push_back(
+        "Lateral deviation 0: the model has no side force of the propeller running astern, so "
+        "the ship stops on her course; a single-screw ship sheers in a crash stop (with a "
+        "right-handed propeller usually bow to starboard), by an amount not predicted here.");
+  if (!deep.engine_driven())
+    d.stop_notes.push_back(
+        "* Optimistic: no engine model, the revolutions change at once to the order; a real "
+        "engine takes time to stop and reverse the shaft.");
   // 10/10 zig-zag, starboard first, at sea speed (`mmgkit zigzag SHIP`).
   try {
     ZigZag z;
@@ -369,15 +510,38 @@ std::string Metres(const std::optional<double>& v) {
   std::snprintf(buf, sizeof buf, "%.*f m", tl_decimals, std::abs(*v));
   return buf;
 }
-std::string Knots(double v) { return Fmt("%.1f kn", v / kKnot); }
+// Decimals of the speeds in knots: 0.1 kn for a ship, more for a model whose sea speed is a few
+// knots or less (DrawPoster sets it from the sea speed), so that the rows stay apart.
+thread_local int tl_knot_decimals = 1;
+std::string Knots(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f kn", tl_knot_decimals, v / kKnot);
+  return buf;
+}
+// Squat and clearance: two decimals more than the distances (centimetres for a ship); depths
+// one more.
+std::string SmallMetres(double v, int more = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f m", tl_decimals + more, v);
+  return buf;
+}
+// Minutes and seconds; under a minute (a model's times) seconds alone, to 0.1 s under 10 s.
 std::string MinSec(const std::optional<double>& t) {
   if (!t) return kNone;
-  const long s = std::lround(*t);
   char buf[32];
+  if (*t < 59.5) {
+    std::snprintf(buf, sizeof buf, *t < 9.95 ? "%.1f s" : "%.0f s", *t);
+    return buf;
+  }
+  const long s = std::lround(*t);
   std::snprintf(buf, sizeof buf, "%ld min %02ld s", s / 60, s % 60);
   return buf;
 }
 std::string Rpm(double n) { return Fmt("%.1f", n * 60); }
+// A heading change in whole degrees, signed (+ to starboard) unless it rounds to nothing.
+std::string Heading(double rad) {
+  return std::abs(rad / kDeg) < 0.5 ? std::string("0\u00b0") : Fmt("%+.0f\u00b0", rad / kDeg);
+}
 
 void Line(cairo_t* cr, double x0, double y0, double x1, double y1, double w, Ink k) {
   SetInk(cr, k);
@@ -424,9 +588,12 @@ void ScaleBar(cairo_t* cr, double x, double y, double scale, double metres) {
   cairo_line_to(cr, x + w, y);
   cairo_line_to(cr, x + w, y - 3);
   cairo_stroke(cr);
+  // Cables only where they read as more than a fraction (a model's bar is a few metres).
   const double cables = metres / kCable;
   Text(cr, x + w + 4, y + 2.5,
-       Metres(metres) + " = " + Fmt(cables < 10 ? "%.1f" : "%.0f", cables) + " cables", 7);
+       Metres(metres) +
+           (cables >= 0.5 ? " = " + Fmt(cables < 10 ? "%.1f" : "%.0f", cables) + " cables" : ""),
+       7);
 }
 
 // A round length for a scale bar or grid of about `about` metres.
@@ -446,7 +613,10 @@ void DrawTurns(cairo_t* cr, const PosterData& d, Rect area) {
   const int n = static_cast<int>(d.turns.size());
   if (n == 0) return;
   const double gap = 10, pw = (area.w - gap * (n - 1)) / n;
-  const double title_h = 30, table_h = 96, plot_h = area.h - title_h - table_h;
+  // A heel row for a ship with roll (4-DOF: the heel in the turn is a bridge number).
+  bool heel = false;
+  for (const PosterTurnSet& t : d.turns) heel = heel || t.max_heel[0] > 0 || t.max_heel[1] > 0;
+  const double title_h = 30, table_h = heel ? 108 : 96, plot_h = area.h - title_h - table_h;
   // Extent of every track about its own start, north and east [m].
   double e0 = -d.B, e1 = d.B, n0 = -0.5 * d.L, n1 = d.L;
   for (const PosterTurnSet& t : d.turns)
@@ -465,10 +635,12 @@ void DrawTurns(cairo_t* cr, const PosterData& d, Rect area) {
     const double x = area.x + i * (pw + gap), y = area.y;
     Box(cr, x, y, pw, area.h);
     Text(cr, x + 6, y + 13, t.title, 9.5, true);
+    const bool startable = t.approach.speed > 0;
     Text(cr, x + 6, y + 25,
-         Knots(t.approach.speed) + " at " + Rpm(t.approach.n) + " rpm, rudder " +
-             Fmt("%.0f", t.rudder / kDeg) + "\u00b0 each way" +
-             (std::isfinite(t.depth) ? ", depth " + Fmt("%.1f m", t.depth) : ""),
+         (startable ? Knots(t.approach.speed) + " at " : std::string()) + Rpm(t.approach.n) +
+             " rpm, " + Fmt("%.0f", t.rudder / kDeg) + "\u00b0 rudder" +
+             (std::isfinite(t.depth) ? ", depth " + SmallMetres(t.depth, 1) : "") +
+             (t.ukc ? ", UKC " + SmallMetres(*t.ukc, 1) : ""),
          7.5);
     // The plot: east to the right, north (the original heading) up; the start at the origin.
     const double ox = x + 6 + (-e0) * scale + ((pw - 12) - (e1 - e0) * scale) / 2;
@@ -511,19 +683,23 @@ void DrawTurns(cairo_t* cr, const PosterData& d, Rect area) {
       }
       cairo_stroke(cr);
       // The outline at every 90 deg of heading change (start, advance, tactical diameter, ...),
-      // and a dot each minute.
-      int next_quarter = 0;
+      // and a dot each minute, both interpolated between the samples to the mark itself.
+      Outline(cr, rel(tr.front()), d.L, d.B, map, ink);
+      int next_quarter = 1;
       double next_minute = 60;
-      for (std::size_t k = 0; k < tr.size(); ++k) {
-        const Sample b = rel(tr[k]);
-        const double turned = std::abs(b.psi - s0.psi);
-        if (turned >= next_quarter * kPi / 2 - 1e-9 && next_quarter <= 4) {
-          Outline(cr, b, d.L, d.B, map, ink);
+      for (std::size_t k = 1; k < tr.size(); ++k) {
+        const Sample a = rel(tr[k - 1]), b = rel(tr[k]);
+        const double ta = std::abs(a.psi - s0.psi), tb = std::abs(b.psi - s0.psi);
+        while (next_quarter <= 4 && tb >= next_quarter * kPi / 2 - 1e-9) {
+          const double mark = next_quarter * kPi / 2;
+          const double f = tb > ta ? std::clamp((mark - ta) / (tb - ta), 0.0, 1.0) : 1.0;
+          Outline(cr, Interpolate(a, b, f), d.L, d.B, map, ink);
           ++next_quarter;
         }
-        if (b.t >= next_minute) {
+        while (b.t >= next_minute) {
+          const Sample m = Interpolate(a, b, (next_minute - a.t) / (b.t - a.t));
           double px, py;
-          map(b.x, b.y, px, py);
+          map(m.x, m.y, px, py);
           cairo_arc(cr, px, py, 1.4, 0, 2 * kPi);
           SetInk(cr, ink);
           cairo_fill(cr);
@@ -531,10 +707,20 @@ void DrawTurns(cairo_t* cr, const PosterData& d, Rect area) {
         }
       }
     }
+    bool minutes = false;  // a run longer than a minute (else no dots and no word of them)
+    for (const auto& track : t.track) minutes = minutes || (!track.empty() && track.back().t > 60);
+    // A run not made: the reason in the plot, not an empty grid.
+    if (t.track[0].empty() && t.track[1].empty()) {
+      const std::string gap = PosterTurnGap(t, 0);
+      Text(cr, x + pw / 2, y + title_h + plot_h / 2, gap.empty() ? kNone : gap, 11, true, kCentre,
+           t.aground ? kPort : kGrey);
+      Text(cr, x + pw / 2, y + title_h + plot_h / 2 + 14, "see notes", 7.5, false, kCentre, kGrey);
+    }
     cairo_restore(cr);
     ScaleBar(cr, x + 8, y + title_h + plot_h - 6, scale, RoundLength((e1 - e0) / 4));
-    Text(cr, x + pw - 6, y + title_h + 10, "dots: each minute; outline: each 90\u00b0", 6.5, false,
-         kRight, kGrey);
+    Text(cr, x + pw - 6, y + title_h + 10,
+         minutes ? "dots: each minute; outline: each 90\u00b0" : "outline: each 90\u00b0", 6.5,
+         false, kRight, kGrey);
     // The table beside: port and starboard.
     double ty = y + title_h + plot_h + 14;
     const double c1 = x + 6, c2 = x + pw * 0.60, c3 = x + pw - 6;
@@ -545,14 +731,12 @@ void DrawTurns(cairo_t* cr, const PosterData& d, Rect area) {
       const char* name;
       std::string v[2];
     };
-    RowDef rows[5] = {{"advance", {}},
-                      {"transfer", {}},
-                      {"tactical diameter", {}},
-                      {"time to 90\u00b0", {}},
-                      {"time to 180\u00b0", {}}};
+    RowDef rows[6] = {{"advance", {}},           {"transfer", {}},
+                      {"tactical diameter", {}}, {"time to 90\u00b0", {}},
+                      {"time to 180\u00b0", {}}, {"max heel", {}}};
     for (int side = 0; side < 2; ++side) {
       const TurningIndices& ti = t.turn[side];
-      const bool failed = !t.failure[side].empty();
+      const bool failed = !PosterTurnGap(t, side).empty();
       auto m = [&](const std::optional<double>& v) {
         return failed || !v ? std::string(kNone) : Metres(v) + Fmt(" (%.1f L)", std::abs(*v) / d.L);
       };
@@ -561,17 +745,28 @@ void DrawTurns(cairo_t* cr, const PosterData& d, Rect area) {
       rows[2].v[side] = m(ti.tactical_diameter);
       rows[3].v[side] = failed ? kNone : MinSec(ti.time_to_90);
       rows[4].v[side] = failed ? kNone : MinSec(ti.time_to_180);
+      rows[5].v[side] = failed ? kNone : Fmt("%.1f\u00b0", t.max_heel[side] / kDeg);
     }
     for (const RowDef& r : rows) {
+      if (&r == &rows[5] && !heel) break;
       ty += 12.5;
       Text(cr, c1, ty, r.name, 8);
       Text(cr, c2, ty, r.v[0], 8, false, kRight);
       Text(cr, c3, ty, r.v[1], 8, false, kRight);
     }
-    if (!t.failure[0].empty() || !t.failure[1].empty())
-      Text(cr, c1, ty + 12, "\u2014 the run ended early (see notes)", 7, false, kLeft, kGrey);
+    // The reason is in the notes (BuildPoster); here which side and where to look.
+    const std::string gap0 = PosterTurnGap(t, 0), gap1 = PosterTurnGap(t, 1);
+    if (!gap0.empty() || !gap1.empty()) {
+      const std::string line = gap0 == gap1   ? gap0
+                               : gap0.empty() ? gap1 + " to starboard"
+                                              : gap0 + " to port";
+      Text(cr, c1, ty + 12, line + " (see notes)", 7, false, kLeft, t.aground ? kPort : kGrey);
+    }
   }
 }
+
+std::vector<std::string> Wrap(cairo_t* cr, const std::string& s, double size, double width,
+                              bool bold = false);
 
 // Stopping: each run on its own baseline, head reach to the right, starboard down, one scale.
 void DrawStops(cairo_t* cr, const PosterData& d, Rect area) {
@@ -593,7 +788,9 @@ void DrawStops(cairo_t* cr, const PosterData& d, Rect area) {
     const PosterStop& s = d.stops[i];
     const double base = area.y + 24 + row_h * (i + 0.5);
     Line(cr, x0, base, x0 + plot_w - 8, base, 0.3, kLight);
-    Text(cr, x0, base - row_h / 2 + 8, s.title, 7, false, kLeft, kGrey);
+    Text(cr, x0, base - row_h / 2 + 8,
+         s.title + (s.not_run.empty() ? "" : ": \u2014 not run (see notes)"), 7, false, kLeft,
+         kGrey);
     if (s.track.empty()) continue;
     const Sample& b = s.track.front();
     auto map = [&](double north, double east, double& px, double& py) {
@@ -639,7 +836,9 @@ void DrawStops(cairo_t* cr, const PosterData& d, Rect area) {
     for (int k = 0; k < 2; ++k) {
       const PosterStop* s = k == 0 ? a : b;
       Text(cr, tx + (k == 0 ? 2.6 : 4) * cw, ty,
-           Knots(s->approach.speed) + ", " + Rpm(s->approach.n) + " rpm", 7.5, false, kRight);
+           s->not_run.empty() ? Knots(s->approach.speed) + ", " + Rpm(s->approach.n) + " rpm"
+                              : std::string(kNone) + " (not run)",
+           7.5, false, kRight);
     }
   };
   auto row = [&](const std::string& name, const std::string& a, const std::string& b) {
@@ -650,7 +849,9 @@ void DrawStops(cairo_t* cr, const PosterData& d, Rect area) {
   };
   if (d.stops.size() >= 4) {
     const PosterStop &cf = d.stops[0], &ch = d.stops[1], &sf = d.stops[2], &sh = d.stops[3];
-    header("Crash stop: full astern (" + Rpm(cf.order_n) + " rpm)", &cf, &ch);
+    // The star: the stopping distances are optimistic without an engine (footnote below).
+    header("Crash stop: full astern (" + Rpm(cf.order_n) + " rpm)" + (d.engine_driven ? "" : " *"),
+           &cf, &ch);
     auto st = [](const PosterStop& s, auto f) -> std::string {
       if (!s.stopping) return kNone;
       return f(*s.stopping);
@@ -664,20 +865,22 @@ void DrawStops(cairo_t* cr, const PosterData& d, Rect area) {
         st(ch, [&](auto& x) { return reach_l(x.track_reach); }));
     row("head reach", st(cf, [&](auto& x) { return reach_l(x.head_reach); }),
         st(ch, [&](auto& x) { return reach_l(x.head_reach); }));
+    // A deviation that rounds to nothing has no side (the model's symmetric stop, a note).
     auto lat = [&](const std::optional<double>& v) {
-      return v ? Metres(v) + (*v >= 0 ? " to stbd" : " to port") : std::string(kNone);
+      if (!v) return std::string(kNone);
+      const std::string m = Metres(v);
+      if (std::abs(*v) < 0.5 * std::pow(10.0, -tl_decimals)) return m;
+      return m + (*v >= 0 ? " to stbd" : " to port");
     };
     row("lateral deviation", st(cf, [&](auto& x) { return lat(x.lateral_deviation); }),
         st(ch, [&](auto& x) { return lat(x.lateral_deviation); }));
     row("heading change",
         st(cf,
            [&](auto& x) {
-             return x.heading_change ? Fmt("%+.0f\u00b0", *x.heading_change / kDeg)
-                                     : std::string(kNone);
+             return x.heading_change ? Heading(*x.heading_change) : std::string(kNone);
            }),
         st(ch, [&](auto& x) {
-          return x.heading_change ? Fmt("%+.0f\u00b0", *x.heading_change / kDeg)
-                                  : std::string(kNone);
+          return x.heading_change ? Heading(*x.heading_change) : std::string(kNone);
         }));
     ty += 16;
     header("Stop engine (coasting)", &sf, &sh);
@@ -693,13 +896,20 @@ void DrawStops(cairo_t* cr, const PosterData& d, Rect area) {
       row(std::string("distance run to ") + pct, c(sf, false), c(sh, false));
     }
   }
+  // The crash stop's footnotes: the star, and the sheer the model cannot give.
+  ty += 14;
+  for (const std::string& n : d.stop_notes)
+    for (const std::string& l : Wrap(cr, n, 6.5, area.x + area.w - 8 - tx)) {
+      Text(cr, tx, ty, l, 6.5, false, kLeft, kGrey);
+      ty += 8;
+    }
 }
 
 void DrawSpeedTable(cairo_t* cr, const PosterData& d, Rect area) {
   Box(cr, area.x, area.y, area.w, area.h);
   Text(cr, area.x + 6, area.y + 13, "Speed table (steady straight running, calm)", 9.5, true);
-  const double x = area.x + 6, c1 = x + area.w * 0.43, c2 = x + area.w * 0.62,
-               c3 = x + area.w * 0.80, c4 = area.x + area.w - 6;
+  const double x = area.x + 6, c1 = x + area.w * 0.40, c2 = x + area.w * 0.58,
+               c3 = x + area.w * 0.755, c4 = area.x + area.w - 6;
   double y = area.y + 30;
   Text(cr, x, y, "order", 7.5, true);
   Text(cr, c1, y, "rpm", 7.5, true, kRight);
@@ -715,21 +925,32 @@ void DrawSpeedTable(cairo_t* cr, const PosterData& d, Rect area) {
     Text(cr, c2, y, r.speed ? Knots(*r.speed) : std::string(kNone), 8, false, kRight);
     Text(cr, c3, y, r.speed_shallow ? Knots(*r.speed_shallow) : std::string(kNone), 8, false,
          kRight);
-    // ICORELS is for Fnh <= 0.7 (bank_force.h): beyond it no number is given.
-    Text(cr, c4, y,
-         r.squat && *r.squat_Fnh <= 0.7 ? Fmt(*r.squat < 0.1 ? "%.3f m" : "%.2f m", *r.squat)
-                                        : std::string(kNone),
-         8, false, kRight);
+    // ICORELS is for Fnh <= 0.7 (bank_force.h): beyond it no squat is given, only the Fnh;
+    // a squat that takes the whole clearance says so.
+    std::string squat = kNone;
+    Ink ink = kBlack;
+    if (r.squat && *r.squat_Fnh > 0.7) {
+      squat = Fmt("Fnh %.2f", *r.squat_Fnh);
+      ink = kPort;
+    } else if (r.squat && *r.ukc <= 0) {
+      squat = "aground";
+      ink = kPort;
+    } else if (r.squat) {
+      squat = SmallMetres(*r.squat);
+    }
+    Text(cr, c4, y, squat, 8, false, kRight, ink);
   }
   y += 14;
   const std::string lines[] = {
       "rpm: telegraph fraction x " + Rpm(d.telegraph_rated_n) + " rpm rated;",
       d.rated_n > 0 ? std::string("the engine's MCR revolutions.")
                     : std::string("no engine in the ship file: rated rpm assumed"),
-      d.rated_n > 0 ? std::string() : std::string("from sea-speed rpm at 85 % MCR."),
+      d.rated_n > 0 ? std::string() : std::string("from service-speed rpm at 85 % MCR."),
+      "sea speed: the approach of the sea-speed runs.",
       Fmt("* ICORELS bow squat at h/d %.1f (", kPosterShallowDepthRatio) +
-          Fmt("%.1f m), open water;", d.shallow_depth),
-      "\u2014 where Fnh > 0.7 (outside the formula)."};
+          SmallMetres(d.shallow_depth, 1) + "), open water;",
+      "red Fnh: beyond the formula's 0.7, near the critical",
+      "speed: not to be sailed; aground: squat >= UKC."};
   for (const std::string& l : lines) {
     if (l.empty()) continue;
     Text(cr, x, y, l, 6.5, false, kLeft, kGrey);
@@ -767,7 +988,10 @@ void DrawOthers(cairo_t* cr, const PosterData& d, Rect area) {
   }
   Text(cr, x, y, "Thrusters at full thrust (deep, calm)", 9.5, true);
   y += 12;
-  Text(cr, x, y, "rudder amidships; engine holding the speed", 7, false, kLeft, kGrey);
+  Text(cr, x, y, "bow to starboard; rudder amidships; at speed the propeller held at the", 7, false,
+       kLeft, kGrey);
+  y += 8.5;
+  Text(cr, x, y, "self-propulsion rpm of that speed, at 0 kn stopped", 7, false, kLeft, kGrey);
   y += 11;
   const double c1 = x + area.w * 0.44, c2 = x + area.w * 0.70;
   Text(cr, x, y, "order, speed", 7.5, true);
@@ -782,15 +1006,17 @@ void DrawOthers(cairo_t* cr, const PosterData& d, Rect area) {
     Text(cr, cr_, y, Fmt("%.0f\u00b0/min", r.rate_of_turn_end / kDeg * 60), 7.5, false, kRight);
   }
   y += 11;
-  for (const std::string& t : d.thrusters) {
-    Text(cr, x, y, t, 6.5, false, kLeft, kGrey);
+  for (std::size_t i = 0; i < d.thrusters.size(); ++i) {
+    const bool assumed = i < d.thruster_assumed.size() && d.thruster_assumed[i];
+    Text(cr, x, y, d.thrusters[i] + (assumed ? " (ASSUMED data)" : ""), 6.5, false, kLeft,
+         assumed ? kOrange : kGrey);
     y += 8.5;
   }
 }
 
 // Wraps `s` into lines of at most `width` points at `size`.
 std::vector<std::string> Wrap(cairo_t* cr, const std::string& s, double size, double width,
-                              bool bold = false) {
+                              bool bold) {
   cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
@@ -824,8 +1050,10 @@ void DrawHeader(cairo_t* cr, const PosterData& d, Rect area) {
   Text(cr, x + area.w, y + 12, "Manoeuvring characteristics after IMO Resolution A.601(15)", 9,
        true, kRight);
   Text(cr, x + area.w, y + 23,
-       "computed by the MMG model (mmgkit " + d.version + "), not measured at trials", 8, false,
-       kRight, kGrey);
+       "computed by the MMG model (mmgkit " + d.version + ")" +
+           (d.estimated_model ? " with coefficients ESTIMATED from particulars" : "") +
+           ", not measured at trials",
+       8, false, kRight, d.estimated_model ? kOrange : kGrey);
   // Particulars, three columns.
   const double top = y + 38, lh = 12;
   const double cb = d.displacement / (d.L * d.B * d.d);
@@ -857,13 +1085,17 @@ void DrawHeader(cairo_t* cr, const PosterData& d, Rect area) {
                                 d.thrusters.front() + (d.thrusters.size() > 1 ? "; ..." : ""),
   };
   for (int k = 0; k < 5; ++k) Text(cr, x, top + k * lh, col1[k], 8.5);
-  double y2 = top;
+  // The header's height holds seven lines; a longer text is cut, and marked so.
+  std::vector<std::string> lines2;
   for (const std::string& item : col2)
-    for (const std::string& l : Wrap(cr, item, 8.5, area.w * 0.35)) {
-      if (y2 > top + 6 * lh) break;  // the header's height; a longer text is cut
-      Text(cr, x + area.w * 0.30, y2, l, 8.5);
-      y2 += lh;
-    }
+    for (const std::string& l : Wrap(cr, item, 8.5, area.w * 0.35)) lines2.push_back(l);
+  const std::size_t fit = 7;
+  if (lines2.size() > fit) {
+    lines2.resize(fit);
+    lines2.back() += " \u2026";
+  }
+  for (std::size_t k = 0; k < lines2.size(); ++k)
+    Text(cr, x + area.w * 0.30, top + k * lh, lines2[k], 8.5);
   // Conditions and the caveat, right.
   const double cx = x + area.w * 0.66, cw = area.w * 0.34;
   const std::string conditions =
@@ -875,8 +1107,8 @@ void DrawHeader(cairo_t* cr, const PosterData& d, Rect area) {
   const std::string caveat =
       "The response of the ship may be different from that listed here if any of the following "
       "conditions, upon which the manoeuvring information is based, are varied: (1) calm "
-      "weather \u2014 wind 10 knots or less, calm sea; (2) no current; (3) water depth twice the "
-      "ship's draught or greater (shallow-water values as marked); (4) clean hull; "
+      "weather \u2014 wind 10 knots or less, calm sea; (2) no current; (3) deep water (no depth "
+      "limit), shallow-water values as marked; (4) clean hull; "
       "(5) intermediate draughts or unusual trim.";
   double yy = top - 2;
   for (const std::string& l : Wrap(cr, conditions, 7.5, cw)) {
@@ -891,10 +1123,19 @@ void DrawHeader(cairo_t* cr, const PosterData& d, Rect area) {
 }
 
 void DrawFooter(cairo_t* cr, const PosterData& d, Rect area) {
-  std::string s = "Source: " + d.ship_path + "; every number from a simulation of mmgkit " +
-                  d.version + Fmt(" (RK4, step %.2f s at sea speed", d.dt) +
-                  "); \u2014 = not defined within the run.";
-  for (const std::string& n : d.notes) s += " " + n + ".";
+  // The file's name, not the path of the machine that drew the poster.
+  const std::size_t slash = d.ship_path.find_last_of('/');
+  std::string s =
+      "Source: " + (slash == std::string::npos ? d.ship_path : d.ship_path.substr(slash + 1)) +
+      "; every number from a simulation of mmgkit " + d.version +
+      Fmt(" (RK4, step %.2f s at sea speed", d.dt) + "); \u2014 = not defined within the run.";
+  std::vector<std::string> notes;
+  if (!d.caveat.empty()) notes.push_back("Data: " + d.caveat);
+  notes.insert(notes.end(), d.notes.begin(), d.notes.end());
+  for (std::string n : notes) {
+    if (!n.empty()) n[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(n[0])));
+    s += " " + n + (n.empty() || n.back() == '.' ? "" : ".");
+  }
   double y = area.y;
   for (const std::string& l : Wrap(cr, s, 6.5, area.w)) {
     if (y > area.y + area.h) break;
@@ -915,6 +1156,8 @@ void DrawPoster(cairo_t* cr, const PosterData& d) {
   cairo_paint(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   tl_decimals = d.L >= 50 ? 0 : d.L >= 5 ? 1 : 2;
+  const double sea_kn = d.sea_speed / kKnot;
+  tl_knot_decimals = sea_kn >= 5 ? 1 : sea_kn >= 0.5 ? 2 : 3;
   const double m = 22, W = kPosterWidth - 2 * m;
   DrawHeader(cr, d, {m, m, W, 120});
   DrawTurns(cr, d, {m, m + 122, W, 350});
@@ -985,7 +1228,12 @@ nlohmann::json PosterJson(const PosterData& d) {
                {"depth_m", std::isfinite(t.depth) ? json(t.depth) : json(nullptr)},
                {"speed_kn", t.approach.speed / kKnot},
                {"rpm", t.approach.n * 60},
-               {"rudder_deg", t.rudder / kDeg}};
+               {"rudder_deg", t.rudder / kDeg},
+               {"not_run", t.not_run},
+               {"aground_by_squat", t.aground},
+               {"squat_m", opt(t.squat)},
+               {"under_keel_clearance_m", opt(t.ukc)},
+               {"Fnh", opt(t.Fnh)}};
     for (int s = 0; s < 2; ++s) {
       const TurningIndices& ti = t.turn[s];
       tj[s == 0 ? "port" : "starboard"] = {{"advance_m", opt(ti.advance)},
@@ -993,17 +1241,16 @@ nlohmann::json PosterJson(const PosterData& d) {
                                            {"tactical_diameter_m", opt(ti.tactical_diameter)},
                                            {"time_to_90_s", opt(ti.time_to_90)},
                                            {"time_to_180_s", opt(ti.time_to_180)},
+                                           {"max_heel_deg", t.max_heel[s] / kDeg},
                                            {"failure", t.failure[s]}};
     }
     j["turns"].push_back(tj);
   }
   j["stops"] = json::array();
   for (const PosterStop& s : d.stops) {
-    json sj = {{"title", s.title},
-               {"speed_kn", s.approach.speed / kKnot},
-               {"rpm", s.approach.n * 60},
-               {"order_rpm", s.order_n * 60},
-               {"failure", s.failure}};
+    json sj = {{"title", s.title},         {"speed_kn", s.approach.speed / kKnot},
+               {"rpm", s.approach.n * 60}, {"order_rpm", s.order_n * 60},
+               {"failure", s.failure},     {"not_run", s.not_run}};
     if (s.stopping)
       sj["crash_stop"] = {{"time_s", opt(s.stopping->time_to_dead_in_water)},
                           {"track_reach_m", opt(s.stopping->track_reach)},
@@ -1026,6 +1273,8 @@ nlohmann::json PosterJson(const PosterData& d) {
                            {"rpm", r.n * 60},
                            {"speed_kn", kn(r.speed)},
                            {"speed_shallow_kn", kn(r.speed_shallow)},
+                           {"steady_kn", kn(r.steady)},
+                           {"under_keel_clearance_m", opt(r.ukc)},
                            {"squat_m", opt(r.squat)},
                            {"squat_Fnh", opt(r.squat_Fnh)}});
   }
@@ -1044,7 +1293,9 @@ nlohmann::json PosterJson(const PosterData& d) {
                               {"rate_of_turn_60s_deg_min", r.rate_of_turn / kDeg * 60},
                               {"rate_of_turn_end_deg_min", r.rate_of_turn_end / kDeg * 60},
                               {"duration_s", r.duration}});
+  j["caveat"] = d.caveat;
   j["notes"] = d.notes;
+  j["stop_notes"] = d.stop_notes;
   return j;
 }
 

@@ -39,7 +39,14 @@ struct PosterTurnSet {
   // [0] port, [1] starboard: the indices and the track up to 360 deg of heading change.
   TurningIndices turn[2];
   std::vector<Sample> track[2];
-  std::string failure[2];  // why a run ended without its indices (empty: it did not)
+  std::string failure[2];       // why a run ended without its indices (empty: it did not)
+  double max_heel[2] = {0, 0};  // largest |roll| within the first circle [rad] (0: no roll)
+  // Why neither run was made (empty: they were): no steady approach, or aground by squat.
+  std::string not_run;
+  bool aground = false;  // not run: ICORELS Fnh > 0.7 or under-keel clearance <= 0
+  // Shallow water: ICORELS bow squat, under-keel clearance [m] and depth Froude number at the
+  // approach speed (the run's highest), as AddEnvironmentToRun (report.cc) notes them.
+  std::optional<double> squat, ukc, Fnh;
 };
 
 // A crash stop (engine order astern) or a stop engine (coasting) from one approach.
@@ -53,19 +60,23 @@ struct PosterStop {
   std::vector<Sample> track;
   double end_time = 0;  // [s], of the run
   std::string failure;  // why the run ended without reaching its end (empty: it did not)
+  std::string not_run;  // why the run was not made (no steady approach; empty: it was)
 };
 
 // A row of the speed table: telegraph order, revolutions, steady speed ahead.
 struct PosterSpeedRow {
   std::string order;
-  double fraction = 0;                  // of the rated revolutions (NaN for the sea-speed row)
-  double n = 0;                         // [1/s]
-  std::optional<double> speed;          // steady straight running [m/s] (none: no balance found)
-  std::optional<double> speed_shallow;  // the same at h/d = kPosterShallowDepthRatio
-  std::string why;                      // why a speed is missing
+  double fraction = 0;  // of the rated revolutions (NaN for the sea-speed row)
+  double n = 0;         // [1/s]
+  // Steady straight running [m/s] (none: no balance found); the sea-speed row gives the
+  // approach speed of the sea-speed runs instead, and its balance in `steady`.
+  std::optional<double> speed;
+  std::optional<double> steady;         // sea-speed row: steady straight running at its rpm
+  std::optional<double> speed_shallow;  // steady at h/d = kPosterShallowDepthRatio
+  std::string why, why_shallow;         // why a speed is missing
   // ICORELS bow squat at the steady speed in water of h/d = kPosterShallowDepthRatio [m], and
   // the depth Froude number it belongs to (the formula is for Fnh <= 0.7).
-  std::optional<double> squat, squat_Fnh;
+  std::optional<double> squat, squat_Fnh, ukc;  // ukc: depth - draught - squat [m]
 };
 
 // A lateral thruster (or all of them turning the ship together) at full thrust from a steady
@@ -91,6 +102,10 @@ struct PosterData {
   double rated_n = 0;               // the engine's MCR revolutions [1/s]; 0 without an engine
   double telegraph_rated_n = 0;     // the revolutions the telegraph fractions refer to [1/s]
   std::string telegraph_rated_source;
+  bool engine_driven = false;          // an engine model turns the shaft (else n set at once)
+  bool estimated_model = false;        // coefficients estimated from particulars
+  std::string caveat;                  // ImoCaveat of the runs' conditions (empty: none)
+  std::vector<bool> thruster_assumed;  // per thruster: its ship-file data say "assumed"
   std::vector<std::string> thrusters;  // "bow: 165 kN at x = 75 m"
   double dt = 0;                       // time step [s]
   double shallow_depth = 0;            // [m]
@@ -101,7 +116,14 @@ struct PosterData {
   std::optional<ZigZagIndices> zigzag;  // 10/10, starboard first, at sea speed, deep water
   double zigzag_speed = 0;
   std::vector<std::string> notes;  // what qualifies the numbers
+  // Crash-stop notes printed in the stopping box (the footer repeats none of them).
+  std::vector<std::string> stop_notes;
 };
+
+// The text of a turning-table cell or a panel's plot for a run that was not made or failed:
+// "\u2014 (aground by squat)", "\u2014 (not run)", "\u2014 (ended early)"; empty for a run
+// with its indices.
+std::string PosterTurnGap(const PosterTurnSet& t, int side);
 
 // Runs every manoeuvre of the poster for the ship of `s` (Prepare: its model is the calm water
 // one; deep unless --depth was given, which the poster refuses).

@@ -15,6 +15,7 @@
 
 #include "apps/commands.h"
 #include "mmgkit/estimators/shallow_water.h"
+#include "mmgkit/simulate/bank_force.h"
 #include "mmgkit/simulate/equilibrium.h"
 #include "tests/test_data.h"
 
@@ -192,6 +193,103 @@ TEST(Poster, ThrusterRowsForS175) {
   // Both thrusters turn her faster than the bow one alone.
   EXPECT_GT(d.thruster_rows[4].rate_of_turn, d.thruster_rows[0].rate_of_turn);
   EXPECT_TRUE(Poster("kvlcc2").thruster_rows.empty());
+}
+
+// The telegraph is the ship's: its rated revolutions come from the ship file's service speed
+// (KVLCC2: no engine, so the self-propulsion rpm at 15.5 kn over 0.85^(1/3)), whatever --speed
+// the sea-speed runs take. Same inputs, same arithmetic: equal to the last bit.
+TEST(Poster, SpeedOptionDoesNotChangeTheTelegraph) {
+  const PosterData& d = Poster("kvlcc2");
+  const PosterData slow = BuildPoster(PrepareShip({Ship("kvlcc2"), "--speed", "10"}));
+  const cli::Setup s = PrepareShip({Ship("kvlcc2")});
+  EXPECT_EQ(d.telegraph_rated_n, s.context.n / std::cbrt(0.85));
+  EXPECT_EQ(slow.telegraph_rated_n, d.telegraph_rated_n);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(slow.speeds[k].n, d.speeds[k].n) << k;
+  // The approach is the --speed one, and a note says so.
+  EXPECT_NEAR(slow.sea_speed / kKnot, 10, 1e-12);
+  bool noted = false;
+  for (const std::string& n : slow.notes) noted = noted || n.find("--speed") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+// PCC at the sea-speed rpm in h/d 1.2 (10.8 m): 17.9 kn, Fnh 0.90, and `mmgkit turn pcc
+// --depth 10.8 --speed 17.9` reports a negative under-keel clearance. The poster neither runs
+// nor draws that turn: it marks it aground by squat, with the clearance in the notes; the
+// slow-ahead shallow turn (Fnh about 0.43) is run.
+TEST(Poster, ShallowRunAgroundBySquatIsFlaggedNotDrawn) {
+  const PosterData& d = Poster("pcc");
+  const PosterTurnSet& t = d.turns[2];
+  EXPECT_TRUE(t.aground);
+  EXPECT_TRUE(t.track[0].empty() && t.track[1].empty());
+  EXPECT_FALSE(t.turn[0].tactical_diameter || t.turn[1].tactical_diameter);
+  EXPECT_EQ(PosterTurnGap(t, 0), "\u2014 (aground by squat)");
+  // The clearance is that of SquatAt at the approach (the run's highest speed).
+  const Squat q =
+      SquatAt(d.displacement, d.L, d.B, d.d, d.shallow_depth, t.approach.speed, BankDistances{});
+  ASSERT_TRUE(t.ukc && t.Fnh);
+  EXPECT_EQ(*t.ukc, d.shallow_depth - d.d - q.max_squat);
+  EXPECT_TRUE(*t.Fnh > 0.7 || *t.ukc <= 0);
+  // The turn command at that depth and speed says the same (report.cc AddEnvironmentToRun).
+  char speed[32];
+  std::snprintf(speed, sizeof speed, "%.6f", t.approach.speed / kKnot);
+  const nlohmann::json j = RunCommand(
+      "turn",
+      {Ship("pcc"), "--depth", std::to_string(d.shallow_depth), "--speed", speed, "--json", "-"});
+  EXPECT_NE(j.dump().find("least under-keel clearance -"), std::string::npos) << j.dump();
+  bool noted = false;
+  for (const std::string& n : d.notes)
+    noted = noted ||
+            (n.rfind(t.title + ": not run", 0) == 0 && n.find("touch bottom") != std::string::npos);
+  EXPECT_TRUE(noted);
+  // The slow-ahead shallow turn is run, with a positive clearance.
+  ASSERT_TRUE(d.turns[3].ukc);
+  EXPECT_GT(*d.turns[3].ukc, 0);
+  EXPECT_TRUE(d.turns[3].turn[1].tactical_diameter);
+  // The page says it (pdftotext).
+  const fs::path p = fs::path(::testing::TempDir()) / "poster_aground.pdf";
+  WritePoster(p.string(), d);
+  const std::string text = Shell("pdftotext -raw '" + p.string() + "' -");
+  fs::remove(p);
+  EXPECT_NE(text.find("(aground by squat)"), std::string::npos) << text;
+}
+
+// A telegraph whose slow and half ahead give no revolutions has no steady approach there: the
+// poster keeps the other runs and shows a dash with the reason in the notes.
+TEST(Poster, UnstartableRunIsADashWithItsNote) {
+  cli::Setup s = PrepareShip({Ship("kvlcc2")});
+  s.file.ship.telegraph.slow_ahead = 0;
+  s.file.ship.telegraph.half_ahead = 0;
+  s.model.emplace(s.file.ship, s.environment);
+  const PosterData d = BuildPoster(s);
+  ASSERT_EQ(d.turns.size(), 4u);
+  ASSERT_EQ(d.stops.size(), 4u);
+  for (int k : {1, 3}) {
+    EXPECT_FALSE(d.turns[k].not_run.empty()) << k;
+    EXPECT_FALSE(d.turns[k].aground) << k;
+    EXPECT_EQ(PosterTurnGap(d.turns[k], 1), "\u2014 (not run)") << k;
+    EXPECT_TRUE(d.turns[k].track[1].empty()) << k;
+  }
+  EXPECT_FALSE(d.stops[1].not_run.empty());
+  EXPECT_FALSE(d.stops[1].stopping);
+  EXPECT_FALSE(d.stops[3].coast);
+  // The others ran: the sea-speed turn is that of the unchanged ship.
+  ASSERT_TRUE(d.turns[0].turn[1].tactical_diameter && d.stops[0].stopping);
+  EXPECT_EQ(*d.turns[0].turn[1].tactical_diameter,
+            *Poster("kvlcc2").turns[0].turn[1].tactical_diameter);
+  auto noted = [&](const std::string& start) {
+    for (const std::string& n : d.notes)
+      if (n.rfind(start, 0) == 0 && n.find("no steady straight running") != std::string::npos)
+        return true;
+    return false;
+  };
+  EXPECT_TRUE(noted("Deep water, slow ahead: "));
+  EXPECT_TRUE(noted("Crash stop from half ahead: not run: "));
+  // The page draws it (nothing thrown) and shows the dash.
+  const fs::path p = fs::path(::testing::TempDir()) / "poster_not_run.pdf";
+  WritePoster(p.string(), d);
+  const std::string text = Shell("pdftotext -raw '" + p.string() + "' -");
+  fs::remove(p);
+  EXPECT_NE(text.find("(not run)"), std::string::npos) << text;
 }
 
 TEST(Poster, PdfIsOneA3Page) {
