@@ -18,8 +18,8 @@
 #include "mmgkit/estimators/shallow_water.h"
 #include "mmgkit/estimators/wave_drift.h"
 #include "mmgkit/simulate/coefficients.h"
-#include "mmgkit/simulate/self_propulsion.h"
 #include "mmgkit/simulate/equilibrium.h"
+#include "mmgkit/simulate/self_propulsion.h"
 
 namespace fs = std::filesystem;
 
@@ -600,6 +600,10 @@ Setup Prepare(const po::variables_map& vm) {
   }
   const Revolutions n = ApproachRevolutions(s.file, *s.model, c.approach_speed, given);
   c.n = n.n;
+  // The telegraph's reference without an engine: the service point, whatever this run's speed.
+  const double service_n = vm.count("speed") || given
+                               ? ApproachRevolutions(s.file, *s.model, s.file.approach_speed).n
+                               : c.n;
   c.n_source = given && scale != 1 ? "given at full scale" : n.source;
   // The IMO standard conditions this run meets: the ship file's approach speed is its test
   // speed (service speed), against which the run's approach speed is judged.
@@ -685,9 +689,11 @@ Setup Prepare(const po::variables_map& vm) {
                   engine.empty() ? " (the ship file's)" : " (sized from the approach: 85 % MCR)");
     c.shaft = buf;
     c.rated_n = e.rated_n;
+    c.telegraph_n = e.rated_n;
   } else if (ship.engine) {
     c.shaft = "revolutions held at the order (the ship file's engine needs propeller_torque)";
   }
+  if (c.telegraph_n == 0) c.telegraph_n = service_n / std::cbrt(0.85);
   s.approach = {c.approach_speed, c.n, 0};
   if (vm.count("stopped-shaft")) {
     if (!ship.arrangement.twin_screw())

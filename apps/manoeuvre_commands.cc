@@ -14,10 +14,11 @@ namespace mmgkit::app::cli {
 namespace {
 
 // Revolutions of a telegraph order: the table's fraction of the engine's rated revolutions;
-// without an engine, of the rated revolutions the approach implies (it at 85 % MCR on the
-// propeller curve, as EngineForApproach sizes an engine).
+// without an engine, of the rated revolutions the ship file's service point implies (it at
+// 85 % MCR on the propeller curve, as EngineForApproach sizes an engine), so that --speed does
+// not move the telegraph.
 double TelegraphRevolutions(const RunContext& c, const Ship<double>& ship, Telegraph t) {
-  const double rated = c.rated_n > 0 ? c.rated_n : c.n / std::cbrt(0.85);
+  const double rated = c.telegraph_n > 0 ? c.telegraph_n : c.n / std::cbrt(0.85);
   return ship.telegraph.Order(t, rated);
 }
 

@@ -96,7 +96,9 @@ std::vector<Run> SimulateStandardSet(const MmgModel<double>& model, const Approa
   // those the approach implies at 85 % MCR), rudder amidships.
   {
     EngineOrder e;
-    const double rated = c.rated_n > 0 ? c.rated_n : c.n / std::cbrt(0.85);
+    const double rated = c.telegraph_n > 0 ? c.telegraph_n
+                         : c.rated_n > 0   ? c.rated_n
+                                           : c.n / std::cbrt(0.85);
     e.n = model.ship().telegraph.Order(Telegraph::kFullAstern, rated);
     Run run;
     run.id = "stop_full_astern";

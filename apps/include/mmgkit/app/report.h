@@ -35,9 +35,12 @@ struct RunContext {
   std::string n_source;       // "given" or "self-propulsion"
   // How the shaft turns: "revolutions held at the order", or the engine that drives it.
   std::string shaft = "revolutions held at the order";
-  double rated_n = 0;     // the engine's rated (MCR) revolutions [1/s]; 0 without an engine
-  double dt = 0;          // [s]
-  double max_rudder = 0;  // [rad]
+  double rated_n = 0;  // the engine's rated (MCR) revolutions [1/s]; 0 without an engine
+  // The revolutions the telegraph table's fractions multiply [1/s]: the engine's rating, else
+  // those of the ship file's service point taken as 85 % MCR; 0: from the approach (c.n).
+  double telegraph_n = 0;
+  double dt = 0;                                           // [s]
+  double max_rudder = 0;                                   // [rad]
   double depth = std::numeric_limits<double>::infinity();  // uniform water depth [m]
   double current_north = 0, current_east = 0;              // uniform current over ground [m/s]
   std::string disturbance;            // wind and waves, and the approach in them (empty: calm)
