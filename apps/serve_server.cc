@@ -9,8 +9,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "mmgkit/app/report.h"
 #include "mmgkit/database/input_error.h"
@@ -24,8 +26,13 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Simulated time of the live session: long enough for any harbour manoeuvre; an end order,
-// grounding or bank contact ends it before.
+// grounding or bank contact ends it before. Shortened where the run's step limit (kMaxSteps,
+// simulate/src/simulation.cc: 10^6 steps) would come first, with a tenth to spare for the
+// steps events cut short.
 constexpr double kLiveDuration = 24 * 3600;
+constexpr double kStepLimit = 1e6;
+// Request bodies: an order or a control is a few hundred bytes.
+constexpr std::size_t kMaxBody = 1 << 16;
 constexpr double kSpeedUpMax = 50;
 constexpr std::size_t kSamplesPerReply = 5000;
 // A tonne-force, as the scenario file's unit "t" (database/src/units.cc) [N].
@@ -52,6 +59,31 @@ std::string Quoted(const std::string& s) {
 bool BlankOrComment(const std::string& line) {
   const std::size_t i = line.find_first_not_of(" \t\r\n");
   return i == std::string::npos || line[i] == '#';
+}
+
+// A YAML document marker at the start of a line: "---" (a document's start) or "..." (its end).
+bool DocumentMarker(const std::string& line, const char* marker) {
+  if (line.compare(0, 3, marker) != 0) return false;
+  return line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r' ||
+         line[3] == '\n';
+}
+
+// The first anchor ("&name") in `line` outside quotes and comments, or npos.
+std::size_t AnchorIn(const std::string& line) {
+  char quote = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    const bool token_start =
+        i == 0 || std::string(" \t:{[,").find(line[i - 1]) != std::string::npos;
+    if (token_start && (c == '"' || c == '\'')) quote = c;
+    if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) return std::string::npos;
+    if (token_start && c == '&') return i;
+  }
+  return std::string::npos;
 }
 
 // A message for the page (400).
@@ -126,6 +158,8 @@ const Telegraph kTelegraphs[] = {
     Telegraph::kFullAhead,     Telegraph::kHalfAhead,  Telegraph::kSlowAhead,
     Telegraph::kDeadSlowAhead, Telegraph::kStop,       Telegraph::kDeadSlowAstern,
     Telegraph::kSlowAstern,    Telegraph::kHalfAstern, Telegraph::kFullAstern};
+
+constexpr double kHuge = std::numeric_limits<double>::max();
 
 json Nullable(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -204,7 +238,31 @@ ScenarioLogText::ScenarioLogText(const std::string& text, const std::string& shi
     lines_.push_back(text.substr(start, end + 1 - start));
     start = end + 1;
   }
-  const YAML::Node root = YAML::Load(text);
+  // One YAML document: the reader reads the first and ignores what follows a document marker,
+  // so live orders appended after it would be lost. A "---" before any content starts the one
+  // document; a "..." ending it is dropped with the blank or comment lines after it.
+  bool content = false;
+  for (std::size_t k = 0; k < lines_.size(); ++k) {
+    const bool start_marker = DocumentMarker(lines_[k], "---");
+    const bool end_marker = DocumentMarker(lines_[k], "...");
+    if (start_marker && !content) {
+      content = true;
+      continue;
+    }
+    if (end_marker || start_marker) {
+      for (std::size_t m = k + 1; m < lines_.size(); ++m)
+        if (!BlankOrComment(lines_[m]) || start_marker)
+          throw UsageError("serve: line " + std::to_string(k + 1) + ": '" + lines_[k].substr(0, 3) +
+                           "' starts another YAML document; mmgkit serve takes a scenario file "
+                           "of one document (remove the marker and what follows it)");
+      lines_.resize(k);
+      break;
+    }
+    if (!BlankOrComment(lines_[k]) && lines_[k].rfind("%", 0) != 0) content = true;
+  }
+  std::string one;
+  for (const std::string& l : lines_) one += l;
+  const YAML::Node root = YAML::Load(one);
   if (!root.IsMap() || root.Style() == YAML::EmitterStyle::Flow)
     throw UsageError(
         "serve: the scenario file's top level must be a block mapping (one key per line)");
@@ -231,6 +289,14 @@ ScenarioLogText::ScenarioLogText(const std::string& text, const std::string& shi
   // Required keys (the reader has checked the file).
   block("ship", &ship_begin_, &ship_end_);
   block("duration", &duration_begin_, &duration_end_);
+  // The log replaces these two: an anchor defined in them would be gone for its aliases.
+  for (const auto& [name, b, e] : {std::make_tuple("ship", ship_begin_, ship_end_),
+                                   std::make_tuple("duration", duration_begin_, duration_end_)})
+    for (std::size_t k = b; k < e; ++k)
+      if (AnchorIn(lines_[k]) != std::string::npos)
+        throw UsageError("serve: line " + std::to_string(k + 1) + ": an anchor ('&') in '" + name +
+                         "', which the order log rewrites; write the value out where it is "
+                         "used instead");
   ship_line_ = "ship: " + Quoted(ship_path) + "\n";
   const YAML::Node orders = root["orders"];
   std::size_t ob = 0, oe = 0;
@@ -315,9 +381,15 @@ SimulatorServer::SimulatorServer(const ServeConfig& config, bool clock)
     Warn(setup_.warnings[k]);
   // The ship's file as loaded, absolute: the saved log replays from any folder.
   const std::string ship = fs::absolute(setup_.ship.path).lexically_normal().string();
-  log_text_ = std::make_unique<ScenarioLogText>(text, ship);
+  try {
+    log_text_ = std::make_unique<ScenarioLogText>(text, ship);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string(e.what()) + " (in " + config_.scenario_path + ")");
+  }
   Scenario live = setup_.file.scenario;
-  live.duration = kLiveDuration;
+  live_duration_ =
+      std::min(kLiveDuration, 0.9 * kStepLimit * ScenarioTimeStep(*setup_.model, live));
+  live.duration = live_duration_;
   session_ =
       std::make_unique<ScenarioSession>(*setup_.model, live, setup_.initial_n, setup_.rated_n);
   running_ = !config_.paused;
@@ -392,7 +464,35 @@ std::string SimulatorServer::ScenarioJson() const {
 
 void SimulatorServer::Route() {
   httplib::Server& s = *server_;
-  s.set_payload_max_length(1 << 16);
+  s.set_payload_max_length(kMaxBody);
+  // httplib's limit above does not cover a chunked body (read whole in 0.11.4): a body is
+  // taken only with a Content-Length within the limit, decided before it is read.
+  s.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+    const auto refuse = [&](int status, const std::string& m) {
+      res.status = status;
+      res.set_header("Connection", "close");  // the body is not read: the stream is lost
+      res.set_content(json({{"error", m}}).dump(), "application/json");
+      return httplib::Server::HandlerResponse::Handled;
+    };
+    if (req.has_header("Transfer-Encoding"))
+      return refuse(411,
+                    "a chunked request body is not accepted: send a Content-Length of at most "
+                    "65536 bytes");
+    if (req.method == "POST" || req.method == "PUT" || req.has_header("Content-Length")) {
+      const std::string n = req.get_header_value("Content-Length");
+      if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos)
+        return refuse(411, "a request body needs a Content-Length of at most 65536 bytes");
+      if (std::stoul(n) > kMaxBody)
+        return refuse(413, "the request body of " + n + " bytes is over the 65536 bytes allowed");
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  // A few idle or slow connections must not hold every worker: short keep-alive and read
+  // timeouts (httplib's defaults are 5 s) and more workers than httplib's 8.
+  s.set_keep_alive_timeout(1);
+  s.set_read_timeout(2, 0);
+  s.set_write_timeout(2, 0);
+  s.new_task_queue = [] { return new httplib::ThreadPool(32); };
   // SO_REUSEADDR (a restart reuses the port at once) but not httplib's default SO_REUSEPORT,
   // with which a second mmgkit serve on the same port would silently share its connections.
   s.set_socket_options([](socket_t sock) {
@@ -577,9 +677,13 @@ SimulatorServer::Reply SimulatorServer::State(const std::string& since_text) con
   const std::size_t first =
       static_cast<std::size_t>(std::min<long long>(since, static_cast<long long>(h.size())));
   const std::size_t last = std::min(h.size(), first + kSamplesPerReply);
+  const Environment& env = setup_.model->environment();
   for (std::size_t i = first; i < last; ++i) {
     const Sample& a = h[i];
     const WaterSample& w = run.water[i];
+    // Over the ground: the motion through the water turned to earth axes plus the current.
+    const CurrentAt c = env.CurrentAtPoint(a.x, a.y, a.t);
+    const double cs = std::cos(a.psi), sn = std::sin(a.psi);
     samples.push_back({{"i", i},
                        {"t", a.t},
                        {"x", a.x},
@@ -588,6 +692,8 @@ SimulatorServer::Reply SimulatorServer::State(const std::string& since_text) con
                        {"speed_kn", std::hypot(a.u, a.v) / kKnot},
                        {"u", a.u},
                        {"v", a.v},
+                       {"vn", a.u * cs - a.v * sn + c.north},
+                       {"ve", a.u * sn + a.v * cs + c.east},
                        {"rot_deg_min", a.r / kDeg * 60},
                        {"rudder_deg", a.delta / kDeg},
                        {"rudder_order_deg", a.rudder_command / kDeg},
@@ -597,6 +703,25 @@ SimulatorServer::Reply SimulatorServer::State(const std::string& since_text) con
                        {"bank_clearance_m", Nullable(w.bank_clearance)}});
   }
   j["samples"] = samples;
+  // The thrusters' levels and the tugs' forces in force now (as they move towards their orders).
+  const Controls& now = session_->controls();
+  json thrusters = json::array();
+  const std::vector<LateralThruster>& th = setup_.model->ship().thrusters;
+  for (std::size_t k = 0; k < th.size(); ++k)
+    thrusters.push_back({{"name", th[k].name}, {"thrust_percent", 100 * now.thrust[k]}});
+  j["thrusters"] = thrusters;
+  json tugs = json::array();
+  for (std::size_t k = 0; k < env.external_forces.size(); ++k) {
+    const ExternalForceDevice& d = env.external_forces[k];
+    if (!d.tug) continue;
+    const Controls::ExternalForce& f = now.external[k];
+    const double force = std::hypot(f.a, f.b);
+    tugs.push_back({{"name", d.name},
+                    {"force_t", force / kTonneForce},
+                    {"direction_deg", force > 0 ? std::atan2(f.b, f.a) / kDeg : 0.0},
+                    {"axes", f.earth_axes ? "earth" : "ship"}});
+  }
+  j["tugs"] = tugs;
   json events = json::array();
   // The autopilot's state from the events (an order's event says what it switched), the heading
   // from the order that gave it (the event's text is rounded).
@@ -655,7 +780,8 @@ SimulatorServer::Reply SimulatorServer::Order(const std::string& body) {
     if (kind == "rudder_deg") {
       CheckKeys(j, {"rudder_deg"}, "a rudder order");
       const double max = ship.particulars.rudder_max / kDeg;
-      const double x = Number(j, "rudder_deg", -1e300, 1e300, "");
+      // Any finite angle here: the steering gear's limit below says what the range is.
+      const double x = Number(j, "rudder_deg", -kHuge, kHuge, "");
       // The limit as the steering gear's, in radians; a relative 1e-12 lets the limit itself
       // through its conversion to degrees and back.
       if (std::abs(x * kDeg) > ship.particulars.rudder_max * (1 + 1e-12))
@@ -679,7 +805,7 @@ SimulatorServer::Reply SimulatorServer::Order(const std::string& body) {
       action = std::string("telegraph: ") + TelegraphName(*t);
     } else if (kind == "rpm") {
       CheckKeys(j, {"rpm"}, "a revolutions order");
-      const double x = Number(j, "rpm", -1e300, 1e300, "");
+      const double x = Number(j, "rpm", -kHuge, kHuge, "");  // the limit below
       double limit = 0;
       std::string of;
       if (setup_.rated_n > 0) {
@@ -723,7 +849,9 @@ SimulatorServer::Reply SimulatorServer::Order(const std::string& body) {
                                ? "this scenario has no tugs"
                                : "unknown tug '" + name + "'; the tugs are " + Names(names));
       const double pull = tug->max_force / kTonneForce;
-      const double f = Number(j, "force_t", 0, 1e300, "force_t must be 0 or more");
+      const double f =
+          Number(j, "force_t", 0, kHuge,
+                 "force_t must be 0 to the bollard pull of '" + name + "', " + Deg(pull) + " t");
       if (f * kTonneForce > tug->max_force * (1 + 1e-12))
         throw OrderRefused(Deg(f) + " t is above the bollard pull of '" + name + "', " + Deg(pull) +
                            " t");
@@ -773,6 +901,12 @@ SimulatorServer::Reply SimulatorServer::Order(const std::string& body) {
     } catch (const InputError& e) {
       throw OrderRefused(e.what());
     }
+    // The last order read must be this one: the file's orders, then the live ones.
+    const std::size_t expected = setup_.file.scenario.orders.size() + items.size();
+    if (sf.scenario.orders.size() != expected)
+      throw std::logic_error("the order log's text reads as " +
+                             std::to_string(sf.scenario.orders.size()) + " orders, not " +
+                             std::to_string(expected) + " (the file's and the live ones)");
     try {
       session_->Give(sf.scenario.orders.back());
     } catch (const std::invalid_argument& e) {
@@ -818,8 +952,19 @@ SimulatorServer::Reply SimulatorServer::Control(const std::string& body) {
 }
 
 void SimulatorServer::SettleLocked() {
-  if (item_times_.empty() || item_times_.back() < session_->time()) return;
-  AdvanceLocked(std::nextafter(session_->time(), kLiveDuration));
+  const double t = session_->time();
+  bool settle = !item_times_.empty() && item_times_.back() >= t;
+  if (t > 0) {
+    // The file's own time orders due now (OnSwitchTime gives those within 1e-9 s) and an event
+    // sample last (a conditional order located there) would not be in a replay ending now.
+    for (const ScenarioOrder& o : session_->scenario().orders)
+      if (o.when.kind == OrderTrigger::Kind::kTime && std::abs(o.when.time - t) <= 1e-9)
+        settle = true;
+    const std::vector<Sample>& h = session_->run().history.samples;
+    if (!h.empty() && h.back().event) settle = true;
+  }
+  if (!settle) return;
+  AdvanceLocked(std::nextafter(t, live_duration_));
   clock_target_ = std::max(clock_target_, session_->time());
 }
 
@@ -831,7 +976,7 @@ std::optional<std::string> SimulatorServer::Log() {
   // A run that ended by itself (grounding, bank contact, an end order) replays with the duration
   // it had: a duration at the end's time would plan the last step to end there and locate the
   // end anew (scenario_session.h).
-  const double duration = session_->ended() && failure_.empty() ? kLiveDuration : t;
+  const double duration = session_->ended() && failure_.empty() ? live_duration_ : t;
   const std::string head =
       "# mmgkit serve: the orders given live, saved at t = " + ShortestNumber(t) +
       " s. Replay: mmgkit run THIS_FILE\n# (with --csv F --exact the history as /api/history.csv "

@@ -111,8 +111,9 @@ class SimulatorServer {
   std::vector<double> item_times_;
   bool running_ = true, stopping_ = false;
   double speed_up_ = 1;
-  double clock_target_ = 0;  // simulated time the clock has reached [s]
-  std::string failure_;      // why the session stopped where it diverged
+  double clock_target_ = 0;   // simulated time the clock has reached [s]
+  double live_duration_ = 0;  // the session's duration [s]
+  std::string failure_;       // why the session stopped where it diverged
 };
 
 }  // namespace mmgkit::app::cli

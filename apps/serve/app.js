@@ -19,7 +19,9 @@
     next: 0,                    // the index of the next sample expected
     total: 0,                   // samples_total of the last answer
     t: 0, status: 'paused', endReason: null, speedUp: 1, autopilot: null, autopilotMode: 'off',
-    seen: new Set(),            // events and orders already listed
+    seen: new Set(),            // 'end' once the end is listed
+    eventCount: 0,              // the server's events already listed (it sends them all)
+    devices: { thrusters: [], tugs: [] },  // the last state's thrust levels and tug forces
     lost: false,
     landSide: [],               // per bank: +1/-1, the side of the land (away from the ship's start)
   };
@@ -201,6 +203,12 @@
     state.autopilot = (s.autopilot_deg === null || s.autopilot_deg === undefined) ? null : s.autopilot_deg;
     state.autopilotMode = s.autopilot || (state.autopilot === null ? 'off' : 'heading');
     state.total = s.samples_total || 0;
+    if (state.total < state.next || (s.events || []).length < state.eventCount) {
+      // Fewer samples than this page holds: the server was restarted; start again from its 0.
+      state.samples = []; state.next = 0; state.eventCount = 0; state.seen = new Set();
+      $('events').replaceChildren();
+      chartDirty = historiesDirty = true;
+    }
     let added = 0;
     for (const p of s.samples || []) {
       if (p.i < state.next) continue;          // already have it
@@ -208,10 +216,10 @@
       state.next = p.i + 1;
       added++;
     }
-    for (const ev of s.events || []) {
-      const key = `e|${ev.t}|${ev.what}`;
-      if (state.seen.has(key)) continue;
-      state.seen.add(key);
+    // By index, not by text: the same order given twice at one time is listed twice.
+    const events = s.events || [];
+    for (; state.eventCount < events.length; state.eventCount++) {
+      const ev = events[state.eventCount];
       // orders as given (rudder, telegraph ...) plainly, the rest (contacts, groundings) marked
       const isOrder = /^(rudder|revolutions|telegraph|thruster|tug|force|autopilot|track)/.test(ev.what);
       logLine(ev.t, ev.what, isOrder ? 'order' : 'event');
@@ -221,6 +229,10 @@
     const no = (s.orders || []).length;
     $('order-count').textContent = no ? `${no} order${no > 1 ? 's' : ''} given here` : 'no orders given yet';
     $('order-count').title = (s.orders || []).map((o) => oneLine(o.yaml)).join('\n');
+    if (s.thrusters || s.tugs) {
+      state.devices = { thrusters: s.thrusters || [], tugs: s.tugs || [] };
+      updateDevices();
+    }
     if (s.status === 'ended' && s.end_reason && !state.seen.has('end')) {
       state.seen.add('end');
       logLine(state.t, `ended: ${s.end_reason}`, 'event');
@@ -280,6 +292,28 @@
     $('run').disabled = $('pause').disabled = state.status === 'ended';
     for (const b of document.querySelectorAll('#speedup button')) {
       b.classList.toggle('active', Number(b.dataset.x) === state.speedUp);
+    }
+  }
+  // The thruster and tug readouts (and the thruster sliders not held) from the server's state:
+  // the levels in force, whoever ordered them (the scenario, this page, another one).
+  function updateDevices() {
+    for (const t of state.devices.thrusters) {
+      const d = document.querySelector(`#thrusters .device[data-thruster="${CSS.escape(t.name)}"]`);
+      if (!d) continue;
+      const r = d.querySelector('input');
+      d.querySelector('.val').dataset.value = String(t.thrust_percent);
+      if (d.dataset.held === '1') continue;
+      d.querySelector('.val').textContent = `${fix(t.thrust_percent, 0)} %`;
+      r.value = String(Math.round(t.thrust_percent));
+    }
+    for (const t of state.devices.tugs) {
+      const d = document.querySelector(`#tugs .device[data-tug="${CSS.escape(t.name)}"]`);
+      if (!d) continue;
+      const val = d.querySelector('.val');
+      val.dataset.value = String(t.force_t);
+      // Released below 0.05 t, the readout's last digit.
+      val.textContent = t.force_t >= 0.05
+        ? `${fix(t.force_t, 1)} t at ${fix(t.direction_deg, 0)}\u00b0 ${t.axes}` : 'released';
     }
   }
   function rudderMax() { return state.scenario ? state.scenario.ship.rudder_max_deg : 35; }
@@ -363,10 +397,13 @@
       d.querySelector('.name').textContent = `${t.name} (${Math.round(t.max_thrust_kN)} kN)`;
       const r = d.querySelector('input'), val = d.querySelector('.val');
       r.setAttribute('aria-label', `${t.name} thruster, % + to starboard`);
-      r.addEventListener('input', () => { val.textContent = `${r.value} % \u2026`; });
+      r.addEventListener('input', () => { d.dataset.held = '1'; val.textContent = `${r.value} % \u2026`; });
       const send = async (pct) => {
-        const ok = await order({ thruster: t.name, thrust_percent: pct });
-        if (ok) { r.value = String(pct); val.textContent = `${pct} %`; }
+        d.dataset.held = '1';
+        await order({ thruster: t.name, thrust_percent: pct });
+        // Accepted or refused, the readout and slider show the server's level again.
+        d.dataset.held = '';
+        updateDevices();
       };
       r.addEventListener('change', () => send(Number(r.value)));
       d.querySelector('.stop').addEventListener('click', () => send(0));
@@ -384,15 +421,15 @@
         <input type="number" class="short dir" step="5" value="90" title="direction [deg]">&deg;
         <select class="axes"><option value="ship">ship</option><option value="earth">earth</option></select>
         <button type="button" class="apply">Push</button><button type="button" class="release">Release</button></div>`;
-      d.querySelector('.name').textContent = `${t.name} (${t.bollard_pull_t} t)`;
+      d.querySelector('.name').textContent = `${t.name} (${fix(t.bollard_pull_t, 1)} t)`;
       const f = d.querySelector('.force'), dir = d.querySelector('.dir'), ax = d.querySelector('.axes');
       const val = d.querySelector('.val');
       f.max = String(t.bollard_pull_t);
       const send = async (force) => {
         const dv = Number(dir.value);
         if (!Number.isFinite(force) || !Number.isFinite(dv)) { showMessage(`${t.name}: force and direction must be numbers`, 'not sent'); return; }
-        const ok = await order({ tug: t.name, force_t: force, direction_deg: dv, axes: ax.value });
-        if (ok) val.textContent = force > 0 ? `${force} t at ${dv}\u00b0 ${ax.value}` : 'released';
+        await order({ tug: t.name, force_t: force, direction_deg: dv, axes: ax.value });
+        updateDevices();  // the readout is the server's: the force as it builds up
       };
       d.querySelector('.apply').addEventListener('click', () => send(f.value.trim() === '' ? NaN : Number(f.value)));
       d.querySelector('.release').addEventListener('click', () => { f.value = '0'; send(0); });
@@ -485,6 +522,7 @@
   }
   function fitChart() {
     const W = chart.clientWidth, H = chart.clientHeight;
+    if (W <= 60 || H <= 70) return;  // not laid out yet (hidden): fitted at the next frame
     const b = chartBounds();
     view.cx = (b.x0 + b.x1) / 2; view.cy = (b.y0 + b.y1) / 2;
     const sx = (W - 60) / Math.max(1, b.y1 - b.y0), sy = (H - 70) / Math.max(1, b.x1 - b.x0);
@@ -728,7 +766,9 @@
       const [hx, hy] = toScreen(p.x + 1.5 * L * Math.cos(ps), p.y + 1.5 * L * Math.sin(ps), W, H);
       ctx.strokeStyle = '#1b2430'; ctx.lineWidth = 1; ctx.setLineDash([2, 3]);
       ctx.beginPath(); ctx.moveTo(sx, sy); ctx.lineTo(hx, hy); ctx.stroke(); ctx.setLineDash([]);
-      const vn = p.u * Math.cos(ps) - p.v * Math.sin(ps), ve = p.u * Math.sin(ps) + p.v * Math.cos(ps);
+      // over the ground (the server adds the current); u, v alone are through the water
+      const vn = Number.isFinite(p.vn) ? p.vn : p.u * Math.cos(ps) - p.v * Math.sin(ps);
+      const ve = Number.isFinite(p.ve) ? p.ve : p.u * Math.sin(ps) + p.v * Math.cos(ps);
       const [vx, vy] = toScreen(p.x + 60 * vn, p.y + 60 * ve, W, H);
       ctx.strokeStyle = '#0a7d38'; ctx.lineWidth = 2;
       ctx.beginPath(); ctx.moveTo(sx, sy); ctx.lineTo(vx, vy); ctx.stroke();
@@ -816,7 +856,9 @@
       { key: 'rpm', title: 'Propeller', unit: 'rpm', f: ['rpm'], span: 10, zero: true },
       { key: 'roll', title: 'Roll', unit: 'deg', f: ['roll_deg'], span: 1, zero: true },
     ];
-    const hasDepth = sc.depth && (sc.depth.uniform_m !== null && sc.depth.uniform_m !== undefined || (sc.depth.contours || []).length);
+    // Deep water: no uniform depth and contours without segments (the server sends both levels).
+    const hasDepth = sc.depth && (sc.depth.uniform_m !== null && sc.depth.uniform_m !== undefined ||
+                                  (sc.depth.contours || []).some((c) => c.segments.length));
     if (hasDepth) defs.push({ key: 'ukc', title: 'Under-keel clearance', unit: 'm', f: ['under_keel_m'], span: 1, zero: true });
     if ((sc.banks || []).length) defs.push({ key: 'bank', title: 'Bank clearance', unit: 'm', f: ['bank_clearance_m'], span: 20, zero: true });
     const host = $('histories');

@@ -1205,6 +1205,7 @@ void ScenarioSession::Give(ScenarioOrder order) {
 double ScenarioSession::time() const { return impl_->stepper.time(); }
 bool ScenarioSession::ended() const { return impl_->ended(); }
 const Scenario& ScenarioSession::scenario() const { return impl_->scenario; }
+const Controls& ScenarioSession::controls() const { return impl_->orders.controls(); }
 const ScenarioRun& ScenarioSession::run() const { return impl_->run; }
 
 }  // namespace mmgkit

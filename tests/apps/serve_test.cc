@@ -417,5 +417,263 @@ TEST(Serve, LogTextOfFlowStyleOrders) {
   EXPECT_EQ(sf.scenario.orders[1].value, -5 * kDeg);
 }
 
+// The columns of a CSV line (no quoting: mmgkit's CSV has none).
+std::vector<std::string> CsvFields(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream in(line);
+  std::string x;
+  while (std::getline(in, x, ',')) f.push_back(x);
+  if (!line.empty() && line.back() == ',') f.push_back("");
+  return f;
+}
+
+// berthing.yaml written to `dir` with its ship path absolute and `tail` appended.
+std::string BerthingWith(const fs::path& dir, const std::string& tail) {
+  const std::string path = (dir / "berthing.yaml").string();
+  std::ofstream(path) << WithAbsoluteShip(kBerthing, "../ships/s175.yaml") << tail;
+  return path;
+}
+
+// Review item 1, repro A: a document end marker after the orders. Live orders were appended
+// after it, where the reader does not look: the session got the file's last order instead.
+TEST(Serve, ADocumentEndAfterTheOrdersKeepsTheLiveOrders) {
+  const fs::path dir = TempDir("docend");
+  Served s(BerthingWith(dir, "...\n# after the end\n"));
+  std::size_t samples = 0;
+  ExpectReplayEqualsLive(s, {{20, R"({"rudder_deg": 15})"}}, 40, 40, dir, &samples);
+  // The rudder order in force: the live order's 15 deg, not the file's last (a tug order).
+  const json st = s.Get("/api/state?since=0");
+  // 15 deg to radians and back: within a few ulps of 15.
+  EXPECT_NEAR(st["samples"].back()["rudder_order_deg"].get<double>(), 15, 1e-12);
+  EXPECT_EQ(s.Text("/api/log.yaml").find("\n...\n"), std::string::npos);
+}
+
+// Repro B: a file with no orders and a document end: the server died on the first order
+// (orders.back() of no orders).
+TEST(Serve, ADocumentEndInAFileWithoutOrders) {
+  const fs::path dir = TempDir("docend_no_orders");
+  const std::string path = (dir / "model.yaml").string();
+  std::ofstream(path) << "---\nformat: mmgkit-scenario/1\nname: no orders\nship: " << kData
+                      << "/ships/esso_osaka.yaml\nduration: {value: 100, unit: s}\n"
+                         "initial:\n  speed: {value: 0.5, unit: m/s}\n...\n";
+  Served s(path);
+  const double dt = s.Get("/api/scenario")["dt_s"].get<double>();
+  std::size_t samples = 0;
+  ExpectReplayEqualsLive(s, {{10 * dt, R"({"rudder_deg": 15})"}}, 20 * dt, 20 * dt, dir, &samples);
+  EXPECT_NEAR(s.Get("/api/state?since=0")["samples"].back()["rudder_order_deg"].get<double>(), 15,
+              1e-12);  // 15 deg to radians and back
+}
+
+// A second document is refused at start-up, naming its line.
+TEST(Serve, ASecondYamlDocumentIsRefused) {
+  const fs::path dir = TempDir("two_docs");
+  const std::string path = BerthingWith(dir, "---\nname: another\n");
+  try {
+    SimulatorServer server(*ParseServeArgs({path, "--port", "0", "--paused"}), false);
+    ADD_FAILURE() << "accepted";
+  } catch (const UsageError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'---' starts another YAML document"), std::string::npos) << m;
+    // The marker's line: berthing.yaml's lines and one.
+    const std::string original = ReadFile(kBerthing);
+    const std::size_t lines = std::count(original.begin(), original.end(), '\n');
+    EXPECT_NE(m.find("line " + std::to_string(lines + 1) + ":"), std::string::npos) << m;
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a UsageError: " << e.what();
+  }
+}
+
+// Review item 2: paused exactly at the time of the file's own time orders (none given live),
+// the replay ending there would not give them: the log is taken a step later.
+TEST(Serve, PausedAtTheFilesOwnTimeOrdersTheReplayGivesThem) {
+  const fs::path dir = TempDir("own_time_orders");
+  const std::string path = BerthingWith(dir,
+                                        "  - at: {value: 10, unit: s}\n"
+                                        "    rudder: {value: 20, unit: deg}\n"
+                                        "  - at: {value: 10, unit: s}\n"
+                                        "    revolutions: {value: 20, unit: rpm}\n");
+  Served s(path);
+  std::size_t samples = 0;
+  // 10 s is on the 0.5 s step: the session rests there; the log ends one step later.
+  ExpectReplayEqualsLive(s, {}, 10, 10.5, dir, &samples);
+  // Line 22 of the CSV (the header, then 0 to 10 s every 0.5 s): the file's rudder order of
+  // 20 deg in force (the replay without the step gave the autopilot's 0.85 deg).
+  std::stringstream csv(s.Text("/api/history.csv"));
+  std::string line;
+  for (int k = 0; k < 22; ++k) std::getline(csv, line);
+  const std::vector<std::string> f = CsvFields(line);
+  ASSERT_GE(f.size(), 10u) << line;
+  EXPECT_EQ(f[0], "10");
+  EXPECT_EQ(f[8], "20");  // rudder_command_deg
+  EXPECT_EQ(f[9], "20");  // n_rpm
+}
+
+// Review item 3: an anchor on `duration` (or `ship`), which the log rewrites, is refused at
+// start-up: its aliases would be left undefined in the log.
+TEST(Serve, AnAnchorOnTheDurationIsRefused) {
+  const fs::path dir = TempDir("anchor");
+  std::string text = WithAbsoluteShip(kBerthing, "../ships/s175.yaml");
+  const std::string from = "duration: {value: 1500, unit: s}";
+  text.replace(text.find(from), from.size(), "duration: &end {value: 1500, unit: s}");
+  const std::string path = (dir / "anchored.yaml").string();
+  std::ofstream(path) << text << "  - at: *end\n    rudder: {value: 5, unit: deg}\n";
+  try {
+    SimulatorServer server(*ParseServeArgs({path, "--port", "0", "--paused"}), false);
+    ADD_FAILURE() << "accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("an anchor ('&') in 'duration'"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Review item 4: a chunked body (which httplib's payload limit does not bound) and one over
+// 64 kB are refused before they are read.
+TEST(Serve, ChunkedAndLargeBodiesAreRefused) {
+  Served s(kBerthing);
+  const auto chunked = s.client.Post(
+      "/api/order",
+      [](std::size_t, httplib::DataSink& sink) {
+        const std::string part = R"({"rudder_deg": 5})";
+        sink.write(part.data(), part.size());
+        sink.done();
+        return true;
+      },
+      "application/json");
+  ASSERT_TRUE(chunked);
+  EXPECT_EQ(chunked->status, 411);
+  EXPECT_NE(json::parse(chunked->body)["error"].get<std::string>().find("chunked"),
+            std::string::npos);
+  httplib::Client c2("127.0.0.1", s.port);
+  const auto large = c2.Post("/api/order", std::string(70000, ' '), "application/json");
+  ASSERT_TRUE(large);
+  EXPECT_EQ(large->status, 413);
+  EXPECT_EQ(json::parse(large->body)["error"],
+            "the request body of 70000 bytes is over the 65536 bytes allowed");
+  // Neither was taken as an order; an ordinary one still is.
+  httplib::Client c3("127.0.0.1", s.port);
+  const auto ok = c3.Post("/api/order", R"({"rudder_deg": 5})", "application/json");
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->status, 200) << ok->body;
+  EXPECT_EQ(s.Get("/api/state?since=0")["orders"].size(), 1u);
+}
+
+// Review item 9: values far out of range are refused with the range, not an empty message.
+TEST(Serve, HugeValuesAreRefusedWithTheirRange) {
+  Served s(kBerthing);
+  // The S-175's rudder limit (s175.yaml, 35 deg) and rated revolutions; the tug's 40 t.
+  EXPECT_EQ(s.Refused("/api/order", R"({"rudder_deg": 1e301})"),
+            "rudder 1e+301 deg is beyond the rudder's limit of 35 deg either side");
+  EXPECT_EQ(
+      s.Refused("/api/order", R"({"rpm": 1e308})").rfind("revolutions 1e+308 rpm are beyond ", 0),
+      0u);
+  EXPECT_EQ(s.Refused("/api/order", R"({"tug": "aft tug", "force_t": 1e301, "direction_deg": 0})"),
+            "1e+301 t is above the bollard pull of 'aft tug', 40 t");
+  EXPECT_EQ(s.Refused("/api/order", R"({"tug": "aft tug", "force_t": -1, "direction_deg": 0})"),
+            "force_t must be 0 to the bollard pull of 'aft tug', 40 t");
+}
+
+// The state's thrusters and tugs: the levels in force, the file's orders' as well as the
+// page's, moving towards their orders at the device's rate.
+TEST(Serve, StateHasTheThrustersAndTugsInForce) {
+  Served s(kBerthing);
+  json st = s.Get("/api/state?since=0");
+  ASSERT_EQ(st["thrusters"].size(), 2u);
+  EXPECT_EQ(st["thrusters"][0]["thrust_percent"], 0.0);
+  ASSERT_EQ(st["tugs"].size(), 1u);
+  EXPECT_EQ(st["tugs"][0]["name"], "aft tug");
+  EXPECT_EQ(st["tugs"][0]["force_t"], 0.0);
+  s.server.Advance(10);
+  s.Order(R"({"tug": "aft tug", "force_t": 8, "direction_deg": 90})");
+  s.Order(R"({"thruster": "bow", "thrust_percent": 50})");
+  s.server.Advance(25);
+  st = s.Get("/api/state?since=0");
+  // 15 s at the tug's 40 t in 30 s (berthing.yaml) would be 20 t: it has reached the 8 t
+  // ordered. The bow thruster, 10 s to full (s175.yaml), has reached its 50 % in 5 s.
+  EXPECT_NEAR(st["tugs"][0]["force_t"].get<double>(), 8, 1e-9);
+  EXPECT_NEAR(st["tugs"][0]["direction_deg"].get<double>(), 90, 1e-9);
+  EXPECT_EQ(st["tugs"][0]["axes"], "ship");
+  EXPECT_EQ(st["thrusters"][0]["name"], "bow");
+  EXPECT_NEAR(st["thrusters"][0]["thrust_percent"].get<double>(), 50, 1e-9);
+  EXPECT_EQ(st["thrusters"][1]["thrust_percent"], 0.0);
+}
+
+// A state sample later in a turn against /api/history.csv, field by field, so that a unit
+// error (deg/s against deg/min, 1/s against rpm, rad against deg) would show.
+TEST(Serve, StateSamplesInATurnAgreeWithTheHistoryCsv) {
+  Served s(kBerthing);
+  s.server.Advance(20);
+  s.Order(R"({"rudder_deg": 35})");
+  s.server.Advance(80);
+  const json st = s.Get("/api/state?since=0");
+  std::stringstream csv(s.Text("/api/history.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), st["samples"].size());
+  const json& p = st["samples"].back();
+  const std::vector<std::string> f = CsvFields(rows.back());
+  const auto col = [&](std::size_t k) { return std::stod(f.at(k)); };
+  EXPECT_GT(std::abs(p["rot_deg_min"].get<double>()), 5) << "not turning";
+  // The CSV's numbers round-trip (--exact): the state's own product by 60 may differ from
+  // the CSV's times 60 in the last bit only (1e-12 relative).
+  EXPECT_EQ(p["t"].get<double>(), col(0));
+  EXPECT_EQ(p["x"].get<double>(), col(1));
+  EXPECT_EQ(p["y"].get<double>(), col(2));
+  EXPECT_EQ(p["heading_deg"].get<double>(), col(3));
+  EXPECT_EQ(p["u"].get<double>(), col(4));
+  EXPECT_EQ(p["v"].get<double>(), col(5));
+  EXPECT_NEAR(p["rot_deg_min"].get<double>(), 60 * col(6), 1e-12 * std::abs(60 * col(6)));
+  EXPECT_EQ(p["rudder_deg"].get<double>(), col(7));
+  EXPECT_EQ(p["rudder_order_deg"].get<double>(), col(8));
+  EXPECT_EQ(p["rpm"].get<double>(), col(9));
+  EXPECT_EQ(p["roll_deg"].get<double>(), col(10));
+  EXPECT_EQ(p["under_keel_m"].get<double>(), col(12));
+  // No current in berthing.yaml: over the ground is through the water turned by the heading.
+  const double psi = col(3) * kDeg;
+  EXPECT_NEAR(p["vn"].get<double>(), col(4) * std::cos(psi) - col(5) * std::sin(psi), 1e-12);
+  EXPECT_NEAR(p["ve"].get<double>(), col(4) * std::sin(psi) + col(5) * std::cos(psi), 1e-12);
+}
+
+// The log's text of files written in other ways: a document end with comments after it,
+// comments and anchors elsewhere, CRLF line ends, `duration` last without a final newline.
+TEST(Serve, LogTextOfDocumentEndAnchorsCommentsCrlfAndATrailingDuration) {
+  const std::string item = "- at: {value: 2.5, unit: s}\n  rudder: {value: -5, unit: deg}\n";
+  const auto check = [&](const std::string& text, std::size_t file_orders) {
+    SCOPED_TRACE(text);
+    const ScenarioLogText log(text, "/abs/s.yaml");
+    const std::string out = log.Compose({item}, 2.5);
+    const ScenarioFile sf = ParseScenarioFile(out, "/somewhere/log.yaml");
+    EXPECT_EQ(sf.scenario.ship, "/abs/s.yaml");
+    EXPECT_EQ(sf.scenario.duration, 2.5);
+    ASSERT_EQ(sf.scenario.orders.size(), file_orders + 1) << out;
+    EXPECT_EQ(sf.scenario.orders.back().when.time, 2.5);
+    EXPECT_EQ(sf.scenario.orders.back().value, -5 * kDeg);
+  };
+  const std::string head = "format: mmgkit-scenario/1\nname: n\nship: s.yaml\n";
+  check(head +
+            "orders:\n  - at: {value: 1, unit: s}\n    rudder: {value: 5, unit: deg}\n"
+            "duration: {value: 10, unit: s}\n...\n# the end\n",
+        1);
+  // An anchor on an order's value, its alias in another order: both kept.
+  check(head +
+            "duration: {value: 10, unit: s}\norders:\n"
+            "  - at: {value: 1, unit: s}  # first\n    rudder: &five {value: 5, unit: deg}\n"
+            "  # between\n  - at: {value: 2, unit: s}\n    rudder: *five\n# after\n",
+        2);
+  std::string crlf = head +
+                     "orders:\n  - at: {value: 1, unit: s}\n    rudder: {value: 5, unit: "
+                     "deg}\nduration: {value: 10, unit: s}\n";
+  for (std::size_t k = crlf.find('\n'); k != std::string::npos; k = crlf.find('\n', k + 2))
+    crlf.insert(k, "\r");
+  check(crlf, 1);
+  check(head +
+            "orders:\n  - at: {value: 1, unit: s}\n    rudder: {value: 5, unit: deg}\n"
+            "duration: {value: 10, unit: s}",
+        1);
+  check(head + "duration: {value: 10, unit: s}  # no orders\n", 0);
+}
+
 }  // namespace
 }  // namespace mmgkit::app::cli

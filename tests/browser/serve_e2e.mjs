@@ -1,6 +1,7 @@
 // End-to-end test of `mmgkit serve` in headless Chromium: the page loads without console errors
 // and draws its chart and every time history; a rudder order given through the page turns the
-// ship the ordered way (on the page and in /api/state); a refused order shows the server's error
+// ship the ordered way (on the page and in /api/state); thruster and tug readouts follow orders
+// given by another client; a refused order shows the server's error
 // text; the order log saved through the page, replayed by `mmgkit run --exact`, gives the live
 // track byte for byte; the server outlives the page.
 //   node serve_e2e.mjs MMGKIT_BINARY SCREENSHOT_DIR      (exit 0 pass, 1 fail, 77 skip)
@@ -168,6 +169,25 @@ try {
   check(telegraph.length === scenario.telegraph.length && scenario.telegraph.every((n) => telegraph.includes(n)),
         `telegraph buttons [${telegraph.join(', ')}] are the scenario's [${scenario.telegraph.join(', ')}]`);
   await page.screenshot({ path: path.join(shotDir, 'serve_start.png') });
+
+  // 1b. Thruster and tug orders given by another client (not this page): the page's readouts
+  // follow the levels in force from /api/state. Small orders, reached in a few seconds at x1
+  // (the bow thruster 10 s to full, s175.yaml; the tug 40 t in 30 s, berthing.yaml), then
+  // released.
+  const readout = (sel) => page.$eval(sel, (e) => e.textContent);
+  const bowVal = '#thrusters .device[data-thruster="bow"] .val';
+  const tugVal = '#tugs .device[data-tug="aft tug"] .val';
+  check((await readout(tugVal)) === 'released' && (await readout(bowVal)) === '0 %', 'thruster and tug readouts at rest at the start');
+  const o1 = await api(base, '/api/order', { thruster: 'bow', thrust_percent: 20 });
+  const o2 = await api(base, '/api/order', { tug: 'aft tug', force_t: 2, direction_deg: 90 });
+  must(o1.status === 200 && o2.status === 200, `thruster and tug orders from another client accepted (${o1.text} ${o2.text})`);
+  const shown = async (sel, text) => page.waitForFunction(([q, t]) => document.querySelector(q).textContent === t,
+    [sel, text], { timeout: 15000 }).then(() => true, () => false);
+  check(await shown(bowVal, '20 %'), `bow thruster readout follows the server to "20 %" (${await readout(bowVal)})`);
+  check(await shown(tugVal, '2.0 t at 90\u00b0 ship'), `tug readout follows the server to "2.0 t at 90\u00b0 ship" (${await readout(tugVal)})`);
+  await api(base, '/api/order', { thruster: 'bow', thrust_percent: 0 });
+  await api(base, '/api/order', { tug: 'aft tug', force_t: 0, direction_deg: 90 });
+  check(await shown(bowVal, '0 %') && await shown(tugVal, 'released'), 'readouts back at rest after the release');
 
   // 2. An engine order and hard to starboard through the page, run at the fastest speed-up: the
   // heading grows. The engine order by telegraph if the ship has one, else by revolutions.

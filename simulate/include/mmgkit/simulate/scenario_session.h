@@ -49,6 +49,9 @@ class ScenarioSession {
   double time() const;
   bool ended() const;
   const Scenario& scenario() const;  // with the orders given so far
+  // The controls in force over the last step (thrust levels, external forces as they move
+  // towards their orders, the rudder and revolutions ordered).
+  const Controls& controls() const;
   // History, events, end reason and the water at each sample, so far.
   const ScenarioRun& run() const;
 
