@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the test suite with g++ and AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/
 # (-O1 with debug information, benchmarks off) and runs it; any sanitizer report fails the test
-# that triggered it. Leaks are reported too; none needs a suppression (third-party ones included).
+# that triggered it. Leaks are reported too; the one suppression (scripts/lsan-suppressions.txt)
+# is fontconfig's process-long cache.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -17,4 +18,5 @@ CC=gcc CXX=g++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAG
 cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 900
